@@ -9,6 +9,9 @@ void add_commands(CLI::App& app) {
   add_walk_command(app);
   add_render_command(app);
   add_tune_command(app);
+  add_optimize_command(app);
+  add_compare_command(app);
+  add_convert_command(app);
 }
 
 }  // namespace kw::app

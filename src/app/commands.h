@@ -13,5 +13,8 @@ void add_base_walk_command(CLI::App& app);
 void add_walk_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
+void add_optimize_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
+void add_convert_command(CLI::App& app);
 
 }  // namespace kw::app

@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <thread>
 
 #include "app/commands.h"
 #include "app/walk_setup.h"
 #include "core/file_io.h"
 #include "optimize/cmaes.h"
+#include "optimize/parallel_evaluation.h"
 #include "rollout/objective.h"
 
 namespace kw::app {
@@ -33,7 +33,7 @@ void run_tune(const TuneArgs& a) {
   const WalkSetup w = make_walk_setup(a.walk);
   ObjectiveOptions objective;
   objective.rollout = w.rollout;
-  const int threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = resolve_thread_count(a.threads);
 
   CmaesOptions co;
   co.seed = a.seed;
@@ -47,19 +47,14 @@ void run_tune(const TuneArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   while (!cma.done()) {
     const std::vector<Eigen::VectorXd>& xs = cma.ask();
-    std::vector<double> fitness(xs.size());
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        for (size_t i = t; i < xs.size(); i += threads) {
+    const std::vector<double> fitness =
+        evaluate_in_parallel(static_cast<int>(xs.size()), threads, [&](int i) {
           std::array<double, Theta::kSize> v;
           for (int j = 0; j < Theta::kSize; ++j) v[j] = xs[i][j];
-          fitness[i] = evaluate_objective(w.skeleton, w.model.get(), *w.reference,
-                                          Theta::from_array(v), objective)
-                           .E;
-        }
-      });
-    for (std::thread& t : pool) t.join();
+          return evaluate_objective(w.skeleton, w.model.get(), *w.reference, Theta::from_array(v),
+                                    objective)
+              .E;
+        });
     cma.tell(fitness);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

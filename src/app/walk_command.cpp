@@ -1,5 +1,6 @@
-// kinectwalker walk [--reference FILE] [--P x,y,z] [--theta FILE|--baseline] [--seconds S]
-//                   [--mirror] [--push FORCE_N,DURATION_S,EVERY_S] [--push-dir x,y] [--json]
+// kinectwalker walk [--reference FILE] [--P x,y,z] [--theta FILE|--params TABLE|--baseline]
+//                   [--seconds S] [--mirror] [--push FORCE_N,DURATION_S,EVERY_S] [--push-dir x,y]
+//                   [--json]
 // Simulates the walking controller; without --seconds it runs the 20 s objective evaluation
 // (reference + mirror, DESIGN §8).
 #include <cstdio>
@@ -73,6 +74,7 @@ void run_walk(const WalkArgs& a) {
   j["reference"] = w.reference_name;
   j["P"] = {w.p.x, w.p.y, w.p.z};
   j["theta"] = to_json(w.theta);
+  if (!a.params.empty()) j["params"] = a.params;
   if (w.rollout.push.active())
     j["push"] = {{"force_n", w.rollout.push.force_n},
                  {"duration_s", w.rollout.push.duration_s},

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/number_list.h"
+#include "params/idw.h"
 
 #include <cmath>
 
@@ -17,6 +18,8 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
   cmd->add_option("--reference", a.reference, "reference walk, BVH (default: data/base_walk.bvh)");
   cmd->add_option("--P", a.p, "modulate the reference: P_x,P_y,P_z in metres");
   cmd->add_option("--theta", a.theta_file, "θ as JSON (the ten named gains)");
+  cmd->add_option("--params", a.params,
+                  "parameter table (kw optimize): θ blended for --P from its nearest points");
   cmd->add_flag("--baseline", a.baseline, "the hand-tuned baseline θ (default)");
   cmd->add_flag("--mirror", a.mirror, "walk the mirrored reference");
   cmd->add_option("--push", a.push, "push at the chest: FORCE_N,DURATION_S,EVERY_S (first at 2 s)");
@@ -46,6 +49,10 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
     if (j.is_discarded()) throw InputError(a.theta_file, 0, "not valid JSON");
     w.theta = theta_from_json(j.contains("theta") ? j["theta"] : j, a.theta_file);
   }
+  if (!a.params.empty()) {
+    if (!a.theta_file.empty()) throw InputError("--params", 0, "give either --params or --theta");
+    w.theta = blend_theta(read_param_table_for(a.params, w.skeleton), w.p);
+  }
   if (!a.push.empty()) {
     const std::vector<double> d = parse_number_list(a.push_dir, 2, "--push-dir", "x,y");
     if (std::hypot(d[0], d[1]) < 1e-9) throw InputError("--push-dir", 0, "the direction is zero");
@@ -74,6 +81,45 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
     };
   }
   return w;
+}
+
+namespace {
+
+// fnv1a-64 input for a motion: its frame rate and every frame's numbers as raw doubles
+std::string motion_bytes(const Motion& m) {
+  std::string bytes;
+  auto put = [&](double v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(m.fps);
+  for (const Pose& p : m.frames) {
+    for (int i = 0; i < 3; ++i) put(p.root_position[i]);
+    for (const Quat& q : p.rotations)
+      for (double c : {q.w(), q.x(), q.y(), q.z()}) put(c);
+  }
+  return bytes;
+}
+
+}  // namespace
+
+GridWorld make_grid_world(const std::string& reference, double half_seconds) {
+  GridWorld g;
+  g.problem.skeleton = make_character();
+  std::string warning;
+  g.problem.model = load_model(make_mjcf(g.problem.skeleton), &warning);
+  g.problem.base_walk = load_base_walk(g.problem.skeleton, reference);
+  g.problem.objective.half_seconds = half_seconds;
+  g.identity =
+      make_table_identity(g.problem.skeleton, reference.empty() ? "data/base_walk.bvh" : reference,
+                          motion_bytes(g.problem.base_walk));
+  return g;
+}
+
+ParamTable read_param_table_for(const std::string& path, const Skeleton& skeleton) {
+  ParamTable t = read_param_table(path);
+  check_character(t.identity, make_table_identity(skeleton, "", ""), path);
+  bool any = false;
+  for (const TablePoint& p : t.points) any = any || p.success;
+  if (!any) throw InputError(path, 0, "the table has no successful point to blend");
+  return t;
 }
 
 }  // namespace kw::app

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "optimize/generation_evaluator.h"
+#include "params/param_table.h"
 #include "reference/modulated_reference.h"
 #include "rollout/rollout.h"
 #include "sim/mujoco_model.h"
@@ -16,6 +18,7 @@ struct WalkArgs {
   std::string reference;  // BVH file; empty: the base walk
   std::string p = "0,0,0";
   std::string theta_file;  // empty: the baseline θ
+  std::string params;      // parameter table: θ blended for --P (params/idw.h)
   bool baseline = false;
   bool mirror = false;
   std::string push;              // FORCE_N,DURATION_S,EVERY_S
@@ -40,5 +43,17 @@ struct WalkSetup {
 };
 
 WalkSetup make_walk_setup(const WalkArgs& args);
+
+// What the grid optimisation and the comparison simulate: character, model, base walk (a BVH
+// file; empty: the shipped base walk) and objective, and the identity a parameter table records.
+struct GridWorld {
+  ObjectiveProblem problem;
+  TableIdentity identity;
+};
+
+GridWorld make_grid_world(const std::string& reference, double half_seconds);
+
+// The table at `path`, refused unless it belongs to `skeleton` and has a successful point.
+ParamTable read_param_table_for(const std::string& path, const Skeleton& skeleton);
 
 }  // namespace kw::app

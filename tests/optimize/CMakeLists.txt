@@ -1,1 +1,9 @@
 kw_add_test(optimize_test DEPS kw_optimize)
+# the end-to-end tests run the command-line program (and mpirun when it is installed)
+find_program(KW_MPIRUN_EXECUTABLE NAMES mpirun mpiexec)
+if(NOT KW_MPIRUN_EXECUTABLE)
+  set(KW_MPIRUN_EXECUTABLE "")
+endif()
+add_dependencies(optimize_test kinectwalker)
+target_compile_definitions(optimize_test PRIVATE KW_BINARY="$<TARGET_FILE:kinectwalker>"
+                                                 KW_MPIRUN="${KW_MPIRUN_EXECUTABLE}")

@@ -1,0 +1,53 @@
+// Commands from the viewer to the real-time loop (docs/protocol.md, "control"): pause, resume,
+// reset, switch controller, push the character, choose a game, choose a recording. The network
+// thread parses and validates them; the loop receives them from WebServer::pop_command().
+//
+// No file path or shell command is ever taken from a client: game and recording are short names
+// (letters, digits, '_', '-', '.'; not starting with '.') that the loop looks up in its own list.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+namespace kw {
+
+enum class ControlKind {
+  kPause,       // stop advancing the simulation (state keeps streaming)
+  kResume,      // continue after a pause
+  kReset,       // put the biped back upright at the start
+  kController,  // switch between the parameterised controller and the baseline θ
+  kPush,        // push the character's pelvis
+  kGame,        // start a game by name ("none" ends it)
+  kRecording,   // play a recording by name from the loop's list ("live" returns to live input)
+};
+
+enum class ControllerChoice { kParameterized, kBaseline };
+
+// push limits: the force, its duration
+inline constexpr double kMaxPushForce_n = 2000.0;
+inline constexpr double kMaxPushDuration_s = 2.0;
+inline constexpr double kDefaultPushDuration_s = 0.2;
+// longest game or recording name
+inline constexpr size_t kMaxControlNameLength = 64;
+
+struct ControlCommand {
+  ControlKind kind = ControlKind::kPause;
+  ControllerChoice controller = ControllerChoice::kParameterized;  // kController
+  // kPush: horizontal direction in the character's heading frame, degrees (0 forward, 90 left),
+  // force in newtons on the pelvis, for duration_s seconds
+  double push_direction_deg = 0.0;
+  double push_force_n = 0.0;
+  double push_duration_s = kDefaultPushDuration_s;
+  std::string name;  // kGame, kRecording: the chosen name
+};
+
+// The command in an already parsed message object whose "type" is "control". Throws InputError
+// (source "message") naming the field.
+ControlCommand control_from_json(const nlohmann::json& message);
+
+// "pause", "resume", ... (the protocol's spelling)
+const char* control_kind_name(ControlKind kind);
+// "parameterized" or "baseline"
+const char* controller_choice_name(ControllerChoice choice);
+
+}  // namespace kw

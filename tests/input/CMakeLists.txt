@@ -1,0 +1,1 @@
+kw_add_test(input_test DEPS kw_input)

@@ -1,0 +1,183 @@
+// End-to-end tests of `kinectwalker optimize --grid smoke` (app/optimize_command.cpp) with the
+// real rollouts: the smoke grid's table, kill -9 then --resume reproducing the uninterrupted
+// table, and an MPI run (mpirun -np 3) giving the threaded run's table. The binary is found via
+// KW_BINARY; each run takes a few seconds on two cores.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "core/file_io.h"
+#include "optimize/grid_optimizer.h"
+#include "optimize/mpi_evaluator.h"
+#include "params/param_table.h"
+
+namespace kw {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+// a fresh folder per test
+fs::path test_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("kw_optimize_cli_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct CommandRun {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+// runs a shell command line, capturing its output
+CommandRun run(const std::string& command) {
+  CommandRun r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buffer[4096];
+  while (size_t n = std::fread(buffer, 1, sizeof buffer, p)) r.output.append(buffer, n);
+  r.status = ::pclose(p);
+  return r;
+}
+
+std::string optimize_args(const fs::path& dir, int threads) {
+  return std::string(KW_BINARY) + " optimize --grid smoke --seed 7 --threads " +
+         std::to_string(threads) + " --out " + (dir / "table.json").string();
+}
+
+// the table file as JSON without wall times and the checksum over them
+nlohmann::json comparable_table(const fs::path& path) {
+  std::function<nlohmann::json(nlohmann::json)> strip = [&](nlohmann::json j) {
+    if (j.is_object()) {
+      j.erase("seconds");
+      j.erase("checksum");
+      for (auto& [k, v] : j.items()) v = strip(v);
+    } else if (j.is_array()) {
+      for (auto& v : j) v = strip(v);
+    }
+    return j;
+  };
+  return strip(nlohmann::json::parse(read_text_file(path.string())));
+}
+
+// The smoke grid end to end: a valid table of 3 walking points, progress lines on the way.
+TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
+  const fs::path dir = test_dir("smoke");
+  const CommandRun r = run(optimize_args(dir, 2));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* s : {"point 1/3", "stage 0", "iteration 3/3", "best E", "evaluations/s", "ETA"})
+    EXPECT_THAT(r.output, HasSubstr(s));
+  const ParamTable t = read_param_table((dir / "table.json").string());
+  EXPECT_EQ(t.grid.name, "smoke");
+  ASSERT_EQ(t.points.size(), 3u);
+  EXPECT_EQ(t.points[0].requested_P.vec(), Vec3(0, 0, 0));  // nearest the origin first
+  for (const TablePoint& p : t.points) {
+    EXPECT_TRUE(p.success);
+    EXPECT_LT(p.E, 3000.0);  // walked both 1 s halves
+    EXPECT_EQ(p.iterations, 3);
+    EXPECT_EQ(p.evaluations, 3 * 6 + 1);
+  }
+  EXPECT_EQ(t.settings["seed"], 7);
+  // the final JSON line
+  EXPECT_THAT(r.output, HasSubstr("\"points\":3"));
+  // the table drives `walk --params` (θ blended for --P) and `compare`
+  const std::string table = (dir / "table.json").string();
+  const CommandRun walk =
+      run(std::string(KW_BINARY) + " walk --params " + table + " --P 0,0,0.05 --seconds 1 --json");
+  ASSERT_EQ(walk.status, 0) << walk.output;
+  EXPECT_THAT(walk.output, HasSubstr("\"params\":\"" + table + "\""));
+  const CommandRun compare = run(std::string(KW_BINARY) + " compare --params " + table +
+                                 " --test-set quick --half-seconds 0.5 --threads 2 --json");
+  ASSERT_EQ(compare.status, 0) << compare.output;
+  nlohmann::json c = nlohmann::json::parse(compare.output.substr(compare.output.find('{')));
+  EXPECT_EQ(c["points"], 14);
+  for (const char* k : {"parameterized_success_rate", "baseline_success_rate",
+                        "parameterized_mean_walked_s", "baseline_mean_E"})
+    EXPECT_TRUE(c.contains(k)) << k;
+  EXPECT_EQ(c["per_point"].size(), 14u);
+  // a corrupted table is refused with the file named
+  std::string text = read_text_file(table);
+  text[text.find("\"E\": ") + 5] = '9';
+  const std::string bad = (dir / "bad.json").string();
+  std::ofstream(bad) << text;
+  const CommandRun refused = run(std::string(KW_BINARY) + " walk --params " + bad + " --json");
+  EXPECT_NE(refused.status, 0);
+  EXPECT_THAT(refused.output, HasSubstr(bad + ": checksum mismatch"));
+  // a second run without --resume refuses to overwrite the checkpoint
+  const CommandRun again = run(optimize_args(dir, 2));
+  EXPECT_NE(again.status, 0);
+  EXPECT_THAT(again.output, HasSubstr("pass --resume"));
+}
+
+// kill -9 mid-run, then --resume: the same table as the uninterrupted run, and the resumed run
+// picks up at the last checkpointed generation.
+TEST(OptimizeCommand, ResumeAfterKillNineReproducesTheTable) {
+  const fs::path ref = test_dir("uninterrupted"), dir = test_dir("killed");
+  const CommandRun whole = run(optimize_args(ref, 2));
+  ASSERT_EQ(whole.status, 0) << whole.output;
+
+  const fs::path checkpoint = dir / "table.json.checkpoint";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", ("exec " + optimize_args(dir, 2) + " >/dev/null 2>&1").c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // wait until the second point is under way (4 of 9 generations done), then kill -9
+  long generations = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(checkpoint)) {
+      try {
+        generations = read_grid_checkpoint(checkpoint.string())["progress"]["generations"];
+      } catch (const std::exception&) {
+      }
+      if (generations >= 4) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  ASSERT_FALSE(fs::exists(dir / "table.json")) << "the run finished before it was killed";
+  const long saved = read_grid_checkpoint(checkpoint.string())["progress"]["generations"];
+  EXPECT_GE(saved, 4);
+  EXPECT_LT(saved, 9);
+
+  const CommandRun resumed = run(optimize_args(dir, 2) + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  // nothing checkpointed is redone: it starts right after the saved generation
+  EXPECT_THAT(resumed.output, HasSubstr("(" + std::to_string(saved) + " generations"));
+  EXPECT_EQ(comparable_table(dir / "table.json"), comparable_table(ref / "table.json"));
+}
+
+// Under mpirun with 3 ranks (one thread each) the table equals the threaded run's.
+TEST(OptimizeCommand, MpiRunEqualsThreadedRun) {
+  const std::string mpirun = KW_MPIRUN;
+  if (mpirun.empty() || !fs::exists(mpirun)) GTEST_SKIP() << "skipped: mpirun is not installed";
+  if (!mpi_built()) GTEST_SKIP() << "skipped: this build has no MPI (KW_WITH_MPI, libopenmpi-dev)";
+  const fs::path threaded = test_dir("threaded"), mpi = test_dir("mpi");
+  const CommandRun t = run(optimize_args(threaded, 2));
+  ASSERT_EQ(t.status, 0) << t.output;
+  const CommandRun m =
+      run(mpirun + " --oversubscribe --allow-run-as-root -np 3 " + optimize_args(mpi, 1));
+  ASSERT_EQ(m.status, 0) << m.output;
+  EXPECT_THAT(m.output, HasSubstr("1 thread(s) x 3 rank(s)"));
+  EXPECT_EQ(comparable_table(mpi / "table.json"), comparable_table(threaded / "table.json"));
+}
+
+}  // namespace
+}  // namespace kw

@@ -1,0 +1,1 @@
+kw_add_test(params_test DEPS kw_params)
