@@ -9,26 +9,24 @@
 
 namespace kw {
 
-// Defaults: the baseline θ for this character and the base walk. The 2010 walking setting
-// (DESIGN §5: 0.05, 1.2, 0.05, 0.3, 0.2, 0.1, 0.1, 0.5, 0.02, 0.04) falls within ~2 s here; these
-// values come from a random search of the ten gains (best 20 s run) refined by
-// `./kw tune --theta <that start> --iterations 30 --sigma 0.05 --seed 1` (docs/walking.md),
-// E = 504 on the 20 s evaluation.
+// Defaults: the baseline θ for this character and the base walk: CMA-ES (λ 24, σ 0.3, seed 1,
+// 12 generations) from the 2010 walking setting (DESIGN §5: 0.05, 1.2, 0.05, 0.3, 0.2, 0.1, 0.1,
+// 0.5, 0.02, 0.04), which itself falls within ~2 s here; E = 216 on the 20 s evaluation
+// (docs/walking.md).
 struct Theta {
   // swing hip (foot placement), rad per (m/s) or per m of the feedback signal
-  double swing_vel_sag = 0.1262181803536058;  // K_swp_vel_sag: sagittal velocity error
-  double swing_pos_sag =
-      0.23098880067079247;  // K_swp_pos_sag: sagittal position error, body lagging
-  double swing_pos_sag_faster = 0.1697095610915987;  // K_swp_pos_sag_faster: the same, body ahead
-  double swing_vel_cor = 0.8321694323796428;         // K_swp_vel_cor: coronal velocity error
-  double swing_pos_cor = 0.34949188391621905;        // K_swp_pos_cor: coronal position error
+  double swing_vel_sag = 0.06738;         // K_swp_vel_sag: sagittal velocity error
+  double swing_pos_sag = 1.13047;         // K_swp_pos_sag: sagittal position error, body lagging
+  double swing_pos_sag_faster = 0.01598;  // K_swp_pos_sag_faster: the same, body ahead
+  double swing_vel_cor = 0.61176;         // K_swp_vel_cor: coronal velocity error
+  double swing_pos_cor = 0.32517;         // K_swp_pos_cor: coronal position error
   // stance ankle, rad per (m/s) or per m
-  double stance_vel = 0.4017791119209449;  // K_stb_vel
-  double stance_pos = 0.4278540284853975;  // K_stb_pos
+  double stance_vel = 0.02487;  // K_stb_vel
+  double stance_pos = 0.6267;   // K_stb_pos
   // swing-foot height: m of ankle lift per m and per (m/s) of height error, and a mid-swing lift
-  double swing_height_pos = 0.11377297850266178;  // c5
-  double swing_height_vel = 0.14446179010546786;  // c6
-  double swing_mid_lift = 0.0;                    // c_swf_mid_offset, m
+  double swing_height_pos = 0.29878;  // c5
+  double swing_height_vel = 0.00239;  // c6
+  double swing_mid_lift = 0.0;        // c_swf_mid_offset, m
 
   static constexpr int kSize = 10;
   std::array<double, kSize> to_array() const;

@@ -113,6 +113,7 @@ const Pose& WalkingController::update(const SimulatedFrame& sim, const Theta& th
   const double t =
       std::min(1.0, static_cast<double>(frame_ - step_.start) / std::max(1, step_.length()));
   reference_now_ = extended_ > 0 ? extended_pose(extended_) : reference_->frame(frame_);
+  if (edit_) edit_(reference_now_);
   target_ = stitched(reference_now_, t);
   apply_feedback(target_, sim, theta, t);
   project_to_hinges(skeleton_, target_);
@@ -182,7 +183,7 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   // 2. stance hip: the stance thigh moves from its reference toward its simulated orientation,
   // under the reference pelvis, so the stance hip servoes the unactuated pelvis to the reference
   // pelvis orientation
-  const double w_stance_hip = h;
+  const double w_stance_hip = settings_.stance_hip_ramp ? h : 1.0;
   set_world(target, st.thigh, tg.orientations[kPelvis],
             tg.orientations[st.thigh].slerp(w_stance_hip, sim.global.orientations[st.thigh]));
 
@@ -198,14 +199,19 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   set_world(target, sw.thigh, sim.global.orientations[kPelvis], swing_thigh);
 
   // 1. stance foot toward its reference orientation; 6. stance ankle feedback on top; realised
-  // under the reference shin, so the ankle servoes the shank's lean over the foot (under the
-  // simulated shin the ankle's position error vanishes and only its rate is tracked)
+  // under a shin halfway between the simulated and the reference one: under the reference shin
+  // the ankle servoes the shank's lean so stiffly that the foot rolls onto its heel (the centre
+  // of pressure sat at the heel edge through stance), under the simulated shin the shank's lean
+  // is not servoed at all (docs/walking.md)
   const double s = settings_.stance_ankle_uses_g ? g : h;
   const Vec3 dv_h = dv.x() * f + dv.y() * l, dd_h = dd.x() * f + dd.y() * l;
   const Quat stance_foot = exp_rotation(s * th.stance_vel * tilt_axis(dv_h)) *
                            exp_rotation(s * th.stance_pos * tilt_axis(dd_h)) *
                            sim.global.orientations[st.foot].slerp(g, tg.orientations[st.foot]);
-  set_world(target, st.foot, tg.orientations[st.shin], stance_foot);
+  set_world(target, st.foot,
+            sim.global.orientations[st.shin].slerp(settings_.stance_ankle_shin_blend,
+                                                   tg.orientations[st.shin]),
+            stance_foot);
 
   // the swing foot keeps its reference orientation in the world, under the shin the swing hip
   // and knee targets will give

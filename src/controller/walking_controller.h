@@ -9,6 +9,7 @@
 // touchdown is extended. The next step is stitched onto the last target pose.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "controller/simulated_frame.h"
@@ -23,6 +24,11 @@ struct ControllerSettings {
   double push_off_gain = 0.0;        // K_stp_pos, rad per m (rule 5; off in the baseline)
   double push_off_phase = 0.6;       // push-off acts over this first part of a step
   bool stance_ankle_uses_g = false;  // rule 6 weight: g(t) instead of h(t)
+  // rule 2 weight: h(t) as DESIGN §5 has it, or (false) 1 over the whole step, so the stance hip
+  // servoes the pelvis from touchdown on; measured better (docs/walking.md)
+  bool stance_hip_ramp = false;
+  // rule 1/6: the stance foot's target is realised under slerp(simulated shin, reference shin, w)
+  double stance_ankle_shin_blend = 0.5;
 };
 
 // The controller's state after an update, for logs, objectives and viewers.
@@ -44,6 +50,10 @@ class WalkingController {
 
   // Starts tracking at a reference frame.
   void reset(int reference_frame = 0);
+
+  // An edit applied to every reference frame before the feedback rules (live input replaces the
+  // upper body with the person's and bends the knees, DESIGN §9); empty for none.
+  void set_reference_edit(std::function<void(Pose&)> edit) { edit_ = std::move(edit); }
 
   // One 30 Hz frame: the target pose for the next frame interval, in the reference's own frame
   // (only its joint rotations are tracked; the root is unactuated).
@@ -74,6 +84,7 @@ class WalkingController {
   bool have_prev_error_ = false;
   double touchdown_lead_ref_ = 0.0, touchdown_lead_sim_ = 0.0;  // L of rule 5
   bool fresh_ = true;                                           // no target yet
+  std::function<void(Pose&)> edit_;
   Pose reference_now_, target_;
   ControllerStatus status_;
 };

@@ -21,6 +21,18 @@ Eigen::Vector2d upper_body_com_offset(const Skeleton& skeleton, const Pose& pose
   return {d.y(), d.x()};  // (P_x lateral, P_z sagittal)
 }
 
+double lower_pelvis(const Skeleton& skeleton, Pose& pose, double drop) {
+  // pelvis down, feet back in place (analytic leg IK)
+  const GlobalPose g = forward_kinematics(skeleton, pose);
+  pose.root_position.z() -= drop;
+  double worst = 0.0;
+  for (const Leg& leg : {kLeftLeg, kRightLeg}) {
+    solve_leg_ik(skeleton, pose, leg, g.positions[leg.foot], g.orientations[leg.foot]);
+    worst = std::max(worst, (ankle_position(skeleton, pose, leg) - g.positions[leg.foot]).norm());
+  }
+  return worst;
+}
+
 ModulationResult modulate_reference(const Skeleton& skeleton, const Motion& base,
                                     const ModulationParams& params, const ComIkOptions& com_ik) {
   ModulationResult out;
@@ -29,14 +41,8 @@ ModulationResult modulate_reference(const Skeleton& skeleton, const Motion& base
   for (const Pose& b : base.frames) {
     const GlobalPose g = forward_kinematics(skeleton, b);
     Pose p = b;
-    // pelvis down by |P_y|, feet back in place (analytic leg IK)
-    p.root_position.z() -= std::abs(params.y);
-    for (const Leg& leg : {kLeftLeg, kRightLeg}) {
-      solve_leg_ik(skeleton, p, leg, g.positions[leg.foot], g.orientations[leg.foot]);
-      out.worst_foot_error_m =
-          std::max(out.worst_foot_error_m,
-                   (ankle_position(skeleton, p, leg) - g.positions[leg.foot]).norm());
-    }
+    out.worst_foot_error_m =
+        std::max(out.worst_foot_error_m, lower_pelvis(skeleton, p, std::abs(params.y)));
     // upper-body CM by (P_x, P_z) in the heading frame (Jacobian-transpose IK)
     const HeadingFrame h = heading_frame(b.root_position, b.rotations[kPelvis]);
     const Vec3 target = upper_body_com(skeleton, g) + params.x * h.left() + params.z * h.forward();

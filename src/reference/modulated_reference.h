@@ -21,6 +21,10 @@ struct ModulationResult {
   double worst_foot_error_m = 0.0;  // largest leg IK miss (ankle) over the frames
 };
 
+// Lowers the root by `drop` (m, >= 0) and puts both ankles back where they were with leg IK
+// (feet keep position and orientation); returns the larger ankle miss, m.
+double lower_pelvis(const Skeleton& skeleton, Pose& pose, double drop);
+
 // Per frame: lower the root by |P_y| and put both ankles back with leg IK (feet keep position and
 // orientation), then move the upper-body CM by (P_x, P_z) with the Jacobian-transpose CM IK.
 ModulationResult modulate_reference(const Skeleton& skeleton, const Motion& base,

@@ -75,12 +75,15 @@ TEST(WalkingController, FasterBodyPlacesTheSwingFootFurtherForward) {
 
 TEST(WalkingController, BodyAheadOfTheStanceFootPlacesTheSwingFootFurtherForward) {
   const int k = mid_right_swing();
-  const GlobalPose nominal = target_after(on_reference(k), k);
+  // the rule's direction, with a gain large enough to see (the baseline's is small)
+  Theta theta = baseline_theta();
+  theta.swing_pos_sag_faster = 0.2;
+  const GlobalPose nominal = target_after(on_reference(k), k, theta);
   SimulatedFrame ahead = on_reference(k);
   ahead.pose.root_position.x() += 0.1;  // the body 10 cm ahead of where it should be
   ahead.global = forward_kinematics(character(), ahead.pose);
   ahead.global.positions[kFootL] = on_reference(k).global.positions[kFootL];
-  const GlobalPose t = target_after(ahead, k);
+  const GlobalPose t = target_after(ahead, k, theta);
   EXPECT_GT(t.positions[kFootR].x() - t.positions[kThighR].x(),
             nominal.positions[kFootR].x() - nominal.positions[kThighR].x() + 0.001);
 }

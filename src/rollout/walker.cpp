@@ -1,0 +1,110 @@
+#include "rollout/walker.h"
+
+#include <cmath>
+
+#include "character/character.h"
+#include "kinematics/forward_kinematics.h"
+#include "kinematics/heading.h"
+
+namespace kw {
+
+Walker::Walker(const Skeleton& skeleton, const mjModel* model,
+               std::shared_ptr<const ReferenceMotion> reference, const RolloutOptions& options)
+    : skeleton_(skeleton),
+      model_(model),
+      reference_(std::move(reference)),
+      options_(options),
+      sim_(skeleton, model),
+      controller_(skeleton, reference_, options.controller),
+      dynamics_(sim_, options.hybrid),
+      qacc_(model->nv) {
+  chest_ = sim_.body_map().body[kChest];
+  reset(options.start_frame);
+}
+
+void Walker::reset(int start_frame, const Vec3* place, double yaw) {
+  Pose start = reference_->frame(start_frame);
+  Pose next = reference_->frame(start_frame + 1);
+  if (place) {
+    // turn about the start pelvis, then move it horizontally onto `place`
+    const Quat turn(Eigen::AngleAxisd(yaw, kUp));
+    const Vec3 pivot = start.root_position;
+    for (Pose* p : {&start, &next}) {
+      p->root_position = pivot + turn * (p->root_position - pivot);
+      p->rotations[kPelvis] = turn * p->rotations[kPelvis];
+    }
+    const Vec3 shift = horizontal(*place - start.root_position);
+    start.root_position += shift;
+    next.root_position += shift;
+  }
+  sim_.reset(start, &next, 1.0 / reference_->fps());
+  controller_.reset(start_frame);
+  frame_ = 0;
+  root_prev_ = sim_.root_position();
+}
+
+double Walker::heading_yaw() const {
+  const Vec3 f = heading_frame(sim_.root_position(), sim_.body_orientation(kPelvis)).forward();
+  return std::atan2(f.y(), f.x());
+}
+
+WalkerFrame Walker::step(const Theta& theta) {
+  WalkerFrame out;
+  const double fps = reference_->fps();
+  // what the controller sees: the simulated pose, its pelvis velocity over the last frame, foot
+  // contacts
+  SimulatedFrame seen;
+  seen.pose = sim_.pose();
+  seen.global = forward_kinematics(skeleton_, seen.pose);
+  seen.root_velocity =
+      frame_ == 0 ? sim_.root_linear_velocity() : Vec3((sim_.root_position() - root_prev_) * fps);
+  root_prev_ = sim_.root_position();
+  seen.foot_contact = {sim_.foot_contact(Side::kLeft).touching,
+                       sim_.foot_contact(Side::kRight).touching};
+  const Pose& target = controller_.update(seen, theta);
+  const int r = controller_.status().reference_frame;
+  const Vec3 reference_velocity = (controller_.reference_pose().root_position -
+                                   reference_->frame(std::max(0, r - 1)).root_position) *
+                                  fps;
+  out.track_error =
+      tracking_error(skeleton_, seen.pose, controller_.reference_pose(), seen.root_velocity,
+                     r > 0 ? reference_velocity : seen.root_velocity, options_.weights);
+
+  // feedforward rates from the reference around the tracked frame (central differences); the
+  // feedback and stitching offsets change slowly by comparison
+  TrackingTarget tracking =
+      make_tracking_target(skeleton_, reference_->frame(std::max(0, r - 1)), reference_->frame(r),
+                           reference_->frame(r + 1), 1.0 / fps);
+  const int substeps = static_cast<int>(std::lround(1.0 / (fps * model_->opt.timestep)));
+  tracking.pose.rotations.resize(target.rotations.size());
+  for (int s = 0; s < substeps; ++s) {
+    // the target moves on within the frame at the feedforward rate: q(τ) = q · Exp(ω τ)
+    const double tau = s * model_->opt.timestep;
+    tracking.pose.root_position = target.root_position;
+    for (size_t b = 0; b < target.rotations.size(); ++b) {
+      const Vec3 w = tracking.angular_velocity[b] * tau;
+      const double a = w.norm();
+      tracking.pose.rotations[b] =
+          a < 1e-12 ? target.rotations[b]
+                    : Quat(target.rotations[b] * Quat(Eigen::AngleAxisd(a, w / a)));
+    }
+    // a named perturbation: a push at the chest, or nothing
+    mjData* d = sim_.data();
+    const bool pushing = options_.push.acting(d->time);
+    for (int i = 0; i < 3; ++i)
+      d->xfrc_applied[6 * chest_ + i] =
+          pushing ? options_.push.force_n * options_.push.direction[i] : 0.0;
+    desired_accelerations(sim_, tracking, options_.gains, qacc_);
+    const HybridStepResult step = dynamics_.step(sim_, qacc_);
+    out.torque_limit_hits += step.torque_limit_hits;
+    out.peak_torque = std::max(out.peak_torque, dynamics_.torques().cwiseAbs().maxCoeff());
+    out.newton_iterations = std::max(out.newton_iterations, step.newton_iterations);
+  }
+  ++frame_;
+  const FallCheck fall = check_fall(sim_, options_.fall);
+  out.fell = fall.fell;
+  out.fall_reason = fall.text;
+  return out;
+}
+
+}  // namespace kw

@@ -1,0 +1,65 @@
+// The walking biped, one 30 Hz control frame at a time (DESIGN §5, §6, §9): the walking
+// controller's target pose, then 30 physics steps of desired accelerations and hybrid-dynamics
+// torques. The one loop behind rollouts, objectives, live play and the games; only named pushes
+// act from outside.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "rollout/rollout.h"
+
+namespace kw {
+
+// What one control frame did.
+struct WalkerFrame {
+  bool fell = false;
+  std::string fall_reason;
+  double track_error = 0.0;  // E_track of this frame
+  long torque_limit_hits = 0;
+  double peak_torque = 0.0;
+  int newton_iterations = 0;
+};
+
+class Walker {
+ public:
+  // `skeleton`, `model` and the reference must outlive the walker. Starts upright on the
+  // reference at options.start_frame.
+  Walker(const Skeleton& skeleton, const mjModel* model,
+         std::shared_ptr<const ReferenceMotion> reference, const RolloutOptions& options = {});
+
+  // Starts over upright on the reference at `start_frame`, moving with it; with `place`, the
+  // start pose is turned by `yaw` (rad, about up) and moved so its pelvis is horizontally at
+  // `place` (a reset after a fall continues from where the biped lay).
+  void reset(int start_frame, const Vec3* place = nullptr, double yaw = 0.0);
+
+  // An edit of each reference frame before the feedback rules (live input: the person's upper
+  // body and knee bend, DESIGN §9); empty for none.
+  void set_reference_edit(std::function<void(Pose&)> edit) {
+    controller_.set_reference_edit(std::move(edit));
+  }
+
+  // One 30 Hz frame with feedback parameters θ.
+  WalkerFrame step(const Theta& theta);
+
+  const Simulation& simulation() const { return sim_; }
+  Simulation& simulation() { return sim_; }
+  const WalkingController& controller() const { return controller_; }
+  // horizontal yaw of the simulated pelvis's heading, rad
+  double heading_yaw() const;
+
+ private:
+  const Skeleton& skeleton_;
+  const mjModel* model_;
+  std::shared_ptr<const ReferenceMotion> reference_;
+  RolloutOptions options_;
+  Simulation sim_;
+  WalkingController controller_;
+  HybridDynamics dynamics_;
+  Eigen::VectorXd qacc_;
+  int chest_ = 0;
+  int frame_ = 0;  // control frames since the last reset
+  Vec3 root_prev_ = Vec3::Zero();
+};
+
+}  // namespace kw

@@ -1,0 +1,1 @@
+kw_add_test(performer_test DEPS kw_performer)
