@@ -12,6 +12,7 @@ void add_commands(CLI::App& app) {
   add_optimize_command(app);
   add_compare_command(app);
   add_convert_command(app);
+  add_play_command(app);
 }
 
 }  // namespace kw::app

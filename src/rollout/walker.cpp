@@ -1,5 +1,6 @@
 #include "rollout/walker.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "character/character.h"
@@ -41,6 +42,7 @@ void Walker::reset(int start_frame, const Vec3* place, double yaw) {
   controller_.reset(start_frame);
   frame_ = 0;
   root_prev_ = sim_.root_position();
+  push_until_s_ = -1.0;
 }
 
 double Walker::heading_yaw() const {
@@ -48,8 +50,14 @@ double Walker::heading_yaw() const {
   return std::atan2(f.y(), f.x());
 }
 
-WalkerFrame Walker::step(const Theta& theta) {
+void Walker::push_once(const Vec3& force, double seconds) {
+  push_force_ = force;
+  push_until_s_ = sim_.time() + seconds;
+}
+
+WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_frame) {
   WalkerFrame out;
+  const auto control_start = std::chrono::steady_clock::now();
   const double fps = reference_->fps();
   // what the controller sees: the simulated pose, its pelvis velocity over the last frame, foot
   // contacts
@@ -62,6 +70,9 @@ WalkerFrame Walker::step(const Theta& theta) {
   seen.foot_contact = {sim_.foot_contact(Side::kLeft).touching,
                        sim_.foot_contact(Side::kRight).touching};
   const Pose& target = controller_.update(seen, theta);
+  out.control_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - control_start)
+          .count();
   const int r = controller_.status().reference_frame;
   const Vec3 reference_velocity = (controller_.reference_pose().root_position -
                                    reference_->frame(std::max(0, r - 1)).root_position) *
@@ -91,9 +102,12 @@ WalkerFrame Walker::step(const Theta& theta) {
     // a named perturbation: a push at the chest, or nothing
     mjData* d = sim_.data();
     const bool pushing = options_.push.acting(d->time);
+    const bool pushed = d->time < push_until_s_;
     for (int i = 0; i < 3; ++i)
       d->xfrc_applied[6 * chest_ + i] =
-          pushing ? options_.push.force_n * options_.push.direction[i] : 0.0;
+          (pushing ? options_.push.force_n * options_.push.direction[i] : 0.0) +
+          (pushed ? push_force_[i] : 0.0);
+    if (mid_frame && s == substeps / 2) mid_frame();
     desired_accelerations(sim_, tracking, options_.gains, qacc_);
     const HybridStepResult step = dynamics_.step(sim_, qacc_);
     out.torque_limit_hits += step.torque_limit_hits;

@@ -19,6 +19,7 @@ struct WalkerFrame {
   long torque_limit_hits = 0;
   double peak_torque = 0.0;
   int newton_iterations = 0;
+  double control_ms = 0.0;  // wall time of the controller's target pose (the live latency)
 };
 
 class Walker {
@@ -39,8 +40,13 @@ class Walker {
     controller_.set_reference_edit(std::move(edit));
   }
 
-  // One 30 Hz frame with feedback parameters θ.
-  WalkerFrame step(const Theta& theta);
+  // One 30 Hz frame with feedback parameters θ; `mid_frame`, if given, runs halfway through its
+  // physics steps (viewers stream at 60 Hz).
+  WalkerFrame step(const Theta& theta, const std::function<void()>& mid_frame = {});
+
+  // A named push from outside (the viewer's push button): `force` (N, world) at the chest for
+  // `seconds` from now, on top of any scheduled push.
+  void push_once(const Vec3& force, double seconds);
 
   const Simulation& simulation() const { return sim_; }
   Simulation& simulation() { return sim_; }
@@ -60,6 +66,8 @@ class Walker {
   int chest_ = 0;
   int frame_ = 0;  // control frames since the last reset
   Vec3 root_prev_ = Vec3::Zero();
+  Vec3 push_force_ = Vec3::Zero();
+  double push_until_s_ = -1.0;
 };
 
 }  // namespace kw

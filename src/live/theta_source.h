@@ -1,0 +1,33 @@
+// Where the live controller's θ comes from (DESIGN §9): the optimised table blended by inverse
+// distance at the person's P, or the baseline θ for every P.
+#pragma once
+
+#include <memory>
+
+#include "controller/theta.h"
+#include "params/idw.h"
+
+namespace kw {
+
+class ThetaSource {
+ public:
+  // the baseline θ everywhere
+  ThetaSource() = default;
+  // the table's blend (the table is shared, read-only)
+  explicit ThetaSource(std::shared_ptr<const ParamTable> table) : table_(std::move(table)) {}
+
+  Theta at(const ModulationParams& p) const {
+    return table_ && use_table_ ? blend_theta(*table_, p) : baseline_theta();
+  }
+  bool has_table() const { return table_ != nullptr; }
+  // switch between the table and the baseline (the viewer's controller switch); a source
+  // without a table stays on the baseline
+  void use_table(bool on) { use_table_ = on; }
+  bool parameterized() const { return table_ && use_table_; }
+
+ private:
+  std::shared_ptr<const ParamTable> table_;
+  bool use_table_ = true;
+};
+
+}  // namespace kw

@@ -1,0 +1,1 @@
+kw_add_test(live_test DEPS kw_live)
