@@ -35,6 +35,7 @@ WalkingController::WalkingController(const Skeleton& skeleton,
 
 void WalkingController::reset(int reference_frame) {
   timing_offset_ = 0;
+  have_heading_goal_ = false;
   fresh_ = true;
   have_prev_error_ = false;
   stitch_.assign(skeleton_.size(), Quat::Identity());
@@ -147,6 +148,14 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
       heading_frame(sim.global.positions[kPelvis], sim.global.orientations[heading_body]);
   const Quat align = sim_heading.rotation * ref_heading.rotation.conjugate();
   target.rotations[kPelvis] = align * target.rotations[kPelvis];
+  // the walking direction: references walk along +x, which `align` turns into the simulation's
+  // (the stance foot's own yaw, toe-out included, cancels)
+  const double walking_yaw = heading_angle(align);
+  if (!have_heading_goal_) set_heading_goal(walking_yaw);
+  // the yaw the swing leg adds toward the heading goal (below)
+  const double yaw_error = std::remainder(heading_goal_ - walking_yaw, 2.0 * kPi);
+  const double turn = std::clamp(settings_.heading_gain * yaw_error, -settings_.heading_max_turn,
+                                 settings_.heading_max_turn);
 
   // feedback signals (DESIGN §5): v, v_d root velocities; d, d_d root minus stance ankle
   // (at the reference's first frame, the forward difference)
@@ -195,7 +204,10 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
                      exp_rotation(-h * k_pos * tilt_axis(dd_sag));
   const Quat r_cor = exp_rotation(-h * th.swing_vel_cor * tilt_axis(dv_cor)) *
                      exp_rotation(-h * th.swing_pos_cor * tilt_axis(dd_cor));
-  const Quat swing_thigh = r_cor * r_sag * tg.orientations[sw.thigh];
+  // heading: the swing leg twists about its own axis toward the goal, so the foot lands turned
+  // without moving sideways; the next stance foot carries the walk round
+  const Quat twist(Eigen::AngleAxisd(h * turn, tg.orientations[sw.thigh] * -Vec3::UnitZ()));
+  const Quat swing_thigh = r_cor * r_sag * twist * tg.orientations[sw.thigh];
   set_world(target, sw.thigh, sim.global.orientations[kPelvis], swing_thigh);
 
   // 1. stance foot toward its reference orientation; 6. stance ankle feedback on top; realised
@@ -215,7 +227,7 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
 
   // the swing foot keeps its reference orientation in the world, under the shin the swing hip
   // and knee targets will give
-  Quat swing_foot = tg.orientations[sw.foot];
+  Quat swing_foot = Quat(Eigen::AngleAxisd(h * turn, kUp)) * tg.orientations[sw.foot];
   // 5. push-off: the trailing foot rotates by K_stp_pos (L_ref - L_sim) early in the step
   if (settings_.push_off_gain != 0.0 && t < settings_.push_off_phase) {
     if (t == 0.0) {

@@ -29,6 +29,12 @@ struct ControllerSettings {
   bool stance_hip_ramp = false;
   // rule 1/6: the stance foot's target is realised under slerp(simulated shin, reference shin, w)
   double stance_ankle_shin_blend = 0.5;
+  // heading: the swing hip twists the leg toward the heading goal by this fraction of the yaw
+  // error per step, at most heading_max_turn rad. Nothing else holds the walking direction (a
+  // still upper body lets the walk turn by ~20 degrees a second), but with the baseline θ any
+  // gain from 0.05 up makes the 20 s evaluation fall at 4.7 s (docs/walking.md), so it is off
+  double heading_gain = 0.0;
+  double heading_max_turn = 0.2;
 };
 
 // The controller's state after an update, for logs, objectives and viewers.
@@ -48,8 +54,14 @@ class WalkingController {
   WalkingController(const Skeleton& skeleton, std::shared_ptr<const ReferenceMotion> reference,
                     ControllerSettings settings = {});
 
-  // Starts tracking at a reference frame.
+  // Starts tracking at a reference frame; the heading goal becomes the simulated heading at the
+  // first update.
   void reset(int reference_frame = 0);
+  // The direction to walk in: yaw about up, rad (world).
+  void set_heading_goal(double yaw) {
+    heading_goal_ = yaw;
+    have_heading_goal_ = true;
+  }
 
   // An edit applied to every reference frame before the feedback rules (live input replaces the
   // upper body with the person's and bends the knees, DESIGN §9); empty for none.
@@ -84,6 +96,8 @@ class WalkingController {
   bool have_prev_error_ = false;
   double touchdown_lead_ref_ = 0.0, touchdown_lead_sim_ = 0.0;  // L of rule 5
   bool fresh_ = true;                                           // no target yet
+  double heading_goal_ = 0.0;
+  bool have_heading_goal_ = false;
   std::function<void(Pose&)> edit_;
   Pose reference_now_, target_;
   ControllerStatus status_;

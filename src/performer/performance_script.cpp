@@ -179,8 +179,10 @@ std::vector<PersonFrame> render_performance(const Skeleton& sk, const std::strin
     while (i + 2 < keys.size() && keys[i + 1].t <= t) ++i;
     PersonFrame frame =
         kinect_frame(sk, performance_pose(sk, blend(keys[i], keys[i + 1], t)), camera, t);
-    if (noise_m > 0.0)
-      for (Vec3& p : frame.positions) p += Vec3(noise(rng), noise(rng), noise(rng));
+    for (Vec3& p : frame.positions) {
+      if (noise_m > 0.0) p += Vec3(noise(rng), noise(rng), noise(rng));
+      p = (p * 1e4).array().round() / 1e4;  // 0.1 mm, finer than the sensor resolves
+    }
     frames.push_back(frame);
   }
   return frames;
