@@ -68,6 +68,7 @@ nlohmann::json to_json(const GridSettings& s) {
           {"lambda", s.lambda},
           {"sigma0", s.sigma0},
           {"max_iterations", s.max_iterations},
+          {"give_up_iterations", s.give_up_iterations},
           {"success_E", s.success_E},
           {"failure_E", s.failure_E},
           {"scale", s.scale},
@@ -151,7 +152,9 @@ GenerationReport GridOptimizer::step(GenerationEvaluator& evaluator) {
   r.best_E = stage_best_E_;
   r.evaluations = static_cast<int>(batch.size());
   r.seconds = dt;
-  if (stage_best_E_ < settings_.success_E || cma_->done()) {
+  const bool hopeless = settings_.give_up_iterations > 0 && stage_best_E_ > settings_.failure_E &&
+                        cma_->iteration() >= settings_.give_up_iterations;
+  if (stage_best_E_ < settings_.success_E || cma_->done() || hopeless) {
     r.stage_finished = true;
     r.success = stage_best_E_ <= settings_.failure_E;
     finish_stage();

@@ -35,6 +35,9 @@ struct GridSettings {
   int lambda = 24;             // CMA-ES population (paper §5)
   double sigma0 = 0.1;         // CMA-ES initial step, in θ units (gains ~0.1–1)
   int max_iterations = 200;    // CMA-ES generations per stage (paper §5)
+  // not in the paper: a stage whose best E is still above failure_E (every θ tried fell) after
+  // this many generations is failed early, so a hopeless stage costs a fifth of 200 (0: never)
+  int give_up_iterations = 40;
   double success_E = 2000.0;   // stop a stage as soon as its best E is below this (paper §5)
   double failure_E = 3000.0;   // a best E above this is a failure: scale P and retry (paper §5)
   double scale = 0.8;          // P ← P·scale per retry (paper §4.2)
