@@ -10,3 +10,10 @@ add_test(NAME cli.bad_bvh_is_an_error COMMAND kinectwalker reference ${PROJECT_S
 set_tests_properties(cli.bad_bvh_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.bad_option_is_an_error COMMAND kinectwalker walk --P 1,x,3)
 set_tests_properties(cli.bad_option_is_an_error PROPERTIES WILL_FAIL TRUE)
+# play: a project performance through the live loop, its JSON fields; a recording round trip
+add_test(NAME cli.play_json COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --fast --seconds 4 --json)
+set_tests_properties(cli.play_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"P_max\".*\"P_mean\".*\"calibrated\":true.*\"falls\".*\"frames\":120.*\"input_frames_reused\".*\"latency_ms_p50\".*\"latency_ms_p99\".*\"pelvis_offset_error_m\".*\"realtime_factor\".*\"upper_body_error_deg\"")
+add_test(NAME cli.play_bad_file_is_an_error COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/tests/data/broken/nan_value.bvh --fast)
+set_tests_properties(cli.play_bad_file_is_an_error PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.convert_csv_to_rec COMMAND kinectwalker convert ${PROJECT_SOURCE_DIR}/data/performances/squat.csv ${CMAKE_CURRENT_BINARY_DIR}/squat.rec)
