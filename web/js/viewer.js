@@ -1,0 +1,108 @@
+// The viewer page: the scene and the state from the server drawn by SceneView and Plots, a status
+// line, and the controls sent back as "control" messages (docs/protocol.md).
+import { Connection } from './connection.js';
+import { SceneView } from './scene_view.js';
+import { Plots } from './plots.js';
+
+const $ = (id) => document.getElementById(id);
+const view = new SceneView($('scene'));
+const plots = new Plots($('plots'));
+
+// what the page has seen, for its status line and for the browser tests (tests/web)
+const stats = {
+  scenes: 0, states: 0, renders: 0, renderFps: 0, stateHz: 0, errors: [], connects: 0,
+  last: null, recordings: [],
+};
+window.kwViewer = { stats, plots, view };
+
+let stateCount = 0, renderCount = 0, rateSince = performance.now();
+let latest = null;  // the newest state, drawn at the next animation frame
+
+function setRecordings(names, source) {
+  const select = $('recording');
+  const key = names.join(',');
+  if (select.dataset.key !== key) {
+    select.dataset.key = key;
+    select.replaceChildren(...names.map((n) => new Option(n, n)));
+  }
+  // the entry that is playing now: "routine:mixed" -> "mixed", a file -> its name
+  const playing = source === 'ws' ? 'live' : (source || '').split(':').pop().split('/').pop();
+  if (names.includes(playing)) select.value = playing;
+  stats.recordings = names;
+}
+
+const connection = new Connection({
+  onStatus(connected, detail) {
+    $('connection').textContent = detail;
+    $('connection').className = connected ? 'good' : 'bad';
+    if (connected) stats.connects += 1;
+  },
+  onMessage(msg) {
+    if (msg.type === 'scene') {
+      stats.scenes += 1;
+      view.setScene(msg);
+      setRecordings(msg.recordings || [], msg.source);
+    } else if (msg.type === 'state') {
+      stats.states += 1;
+      stateCount += 1;
+      stats.last = msg;
+      latest = msg;
+      plots.add(msg);
+    } else if (msg.type === 'error') {
+      stats.errors.push(msg);
+      $('reply').textContent = `server: ${msg.code}: ${msg.message}`;
+    }
+  },
+});
+
+function statusLine(s) {
+  const h = s.input_health || {};
+  const f = (v, d = 1) => (typeof v === 'number' ? v.toFixed(d) : '—');
+  return [
+    `t ${f(s.time, 1)} s`,
+    `sim ${f(s.fps, 1)} poses/s (×${f(s.realtime_factor, 2)} real time)`,
+    `view ${f(stats.renderFps, 0)} fps, state ${f(stats.stateHz, 0)} Hz`,
+    `falls ${s.falls}`,
+    s.paused ? 'PAUSED' : s.controller,
+    `input ${h.source}: ${h.tracking ? 'tracking' : 'not tracking'}, ${h.frames} frames, ` +
+      `${h.reused} reused, ${h.rejected} rejected, age ${f(h.age, 2)} s`,
+  ].join(' · ');
+}
+
+function frame() {
+  requestAnimationFrame(frame);
+  if (latest) {
+    view.setState(latest);
+    $('status').textContent = statusLine(latest);
+    $('pause').textContent = latest.paused ? 'resume' : 'pause';
+    if (document.activeElement !== $('controller')) $('controller').value = latest.controller;
+    latest = null;
+  }
+  view.render();
+  plots.draw();
+  stats.renders += 1;
+  renderCount += 1;
+  const now = performance.now();
+  if (now - rateSince >= 1000) {
+    stats.renderFps = (renderCount * 1000) / (now - rateSince);
+    stats.stateHz = (stateCount * 1000) / (now - rateSince);
+    renderCount = stateCount = 0;
+    rateSince = now;
+  }
+}
+requestAnimationFrame(frame);
+
+// controls
+function send(command, fields) {
+  $('reply').textContent = connection.control(command, fields) ? '' : 'not connected';
+}
+$('pause').onclick = () => send(stats.last && stats.last.paused ? 'resume' : 'pause');
+$('reset').onclick = () => send('reset');
+$('controller').onchange = (e) => send('controller', { controller: e.target.value });
+$('push-direction').oninput = (e) => { $('push-direction-out').textContent = `${e.target.value}°`; };
+$('push').onclick = () => send('push', {
+  direction_deg: Number($('push-direction').value), force_n: Number($('push-force').value),
+  duration_s: 0.2,
+});
+$('game').onchange = (e) => send('game', { name: e.target.value });
+$('recording').onchange = (e) => send('recording', { name: e.target.value });
