@@ -1,10 +1,13 @@
-// kinectwalker demo: the project's main job. For now it builds the reference walk, the modulated
-// reference of one grid corner, and writes both as BVH for any viewer (Blender, bvhacker).
+// kinectwalker demo: the project's main job. It builds the reference walk and the modulated
+// reference of one grid corner and writes both as BVH for any viewer (Blender, bvhacker), then
+// plays the mixed routine with the browser viewer on: the biped copies a person live.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/play_command.h"
 #include "character/character.h"
 #include "motion/retarget.h"
 #include "reference/reference_summary.h"
@@ -12,9 +15,23 @@
 namespace kw::app {
 
 void add_demo_command(CLI::App& app) {
-  auto* cmd =
-      app.add_subcommand("demo", "the project's main job (for now: build the reference walks)");
-  cmd->callback([] {
+  auto* cmd = app.add_subcommand(
+      "demo",
+      "the project's main job: the reference walks, then the viewer while the biped copies "
+      "the mixed routine");
+  auto play = std::make_shared<PlayArgs>();
+  play->input = "routine:mixed";
+  play->serve = "127.0.0.1:8080";
+  play->print_url = true;
+  auto no_viewer = std::make_shared<bool>(false);
+  cmd->add_option("--serve", play->serve, "where the viewer listens, HOST:PORT (port 0: any free)");
+  cmd->add_flag("--fast", play->fast, "play as fast as possible instead of in real time");
+  cmd->add_flag("--loop", play->loop, "play the routine over and over (until Ctrl-C)");
+  cmd->add_option("--seconds", play->seconds, "play this long (default: the routine once)");
+  cmd->add_option("--recordings", play->recordings,
+                  "a folder of performance files the viewer may choose from");
+  cmd->add_flag("--no-viewer", *no_viewer, "only the reference walks");
+  cmd->callback([play, no_viewer] {
     const Skeleton sk = make_character();
     const Motion base = load_base_walk(sk);
     std::filesystem::create_directories("out");
@@ -37,6 +54,10 @@ void add_demo_command(CLI::App& app) {
     std::printf("wrote out/base_walk.bvh and out/modulated_0.2_-0.2_0.2.bvh (BVH, y up, metres)\n");
     std::printf(
         "next: ./kw walk (the 20 s evaluation), ./kw render --out out/walk.png (pictures)\n");
+    if (*no_viewer) return;
+    std::printf("playing the mixed routine (%s)\n", play->fast ? "fast" : "real time");
+    std::fflush(stdout);
+    run_play(*play);
   });
 }
 

@@ -4,16 +4,18 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/play_command.h"
 #include "app/walk_setup.h"
 #include "character/character.h"
 #include "character/mjcf.h"
-#include "sim/mujoco_model.h"
 #include "core/error.h"
 #include "input/recording.h"
 #include "kinematics/forward_kinematics.h"
@@ -22,25 +24,13 @@
 #include "live/viewer_stream.h"
 #include "motion/retarget.h"
 #include "net/web_server.h"
+#include "performer/performance_script.h"
+#include "sim/mujoco_model.h"
 
 namespace kw::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct PlayArgs {
-  std::string input;
-  std::string format = "auto";
-  std::string params;
-  bool baseline = false;
-  bool fast = false;
-  double seconds = 0.0;
-  bool loop = false;
-  std::string record;
-  bool json = false;
-  std::string serve;
-  std::string web_root = std::string(KW_DATA_DIR) + "/../web";
-};
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) {
@@ -53,9 +43,80 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
 }
 
+constexpr const char* kRoutinePrefix = "routine:";
+
+// a performance by its command-line name: a file, or "routine:NAME"
+std::unique_ptr<FileSource> open_source(const Skeleton& skeleton, const std::string& input,
+                                        InputFormat format, bool loop) {
+  if (input.rfind(kRoutinePrefix, 0) == 0) {
+    const std::string name = input.substr(std::string(kRoutinePrefix).size());
+    Performance p;
+    try {
+      p.frames = render_performance(skeleton, name);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--input", 0, e.what());
+    }
+    p.format = "routine";
+    p.source = name;
+    return std::make_unique<FileSource>(std::move(p), loop);
+  }
+  return std::make_unique<FileSource>(input, format, loop);
+}
+
+// whether `name` may be sent in a control message (docs/protocol.md, "Names")
+bool control_name(const std::string& name) {
+  return !name.empty() && name.size() <= 64 && name[0] != '.' &&
+         name.find_first_not_of(
+             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+             std::string::npos;
+}
+
+// What the viewer's recording chooser offers: the routines by name, then the files of
+// `folder` by file name.
+std::map<std::string, std::string> recording_catalog(const std::string& folder) {
+  std::map<std::string, std::string> out;
+  for (const std::string& r : performance_names()) out[r] = kRoutinePrefix + r;
+  if (folder.empty()) return out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && control_name(name) && name != "live") out[name] = e.path().string();
+  }
+  if (ec) throw InputError(folder, 0, "--recordings: " + ec.message());
+  return out;
+}
+
+// The loop's pace over the last half second, for the viewer's status line.
+class PaceMeter {
+ public:
+  void frame(Clock::time_point now) {
+    if (frames_++ == 0) since_ = now;
+    const double dt = std::chrono::duration<double>(now - since_).count();
+    if (dt >= 0.5) {
+      fps_ = (frames_ - 1) / dt;
+      frames_ = 1;
+      since_ = now;
+    }
+  }
+  double fps() const { return fps_; }
+
+ private:
+  long frames_ = 0;
+  Clock::time_point since_;
+  double fps_ = 0.0;
+};
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
 void run_play(const PlayArgs& a) {
-  if (a.input.empty()) throw InputError("--input", 0, "give a file or 'ws'");
-  const bool live = a.input == "ws";
+  if (a.input.empty()) throw InputError("--input", 0, "give a file, routine:NAME or 'ws'");
+  bool live = a.input == "ws";
   if (!a.params.empty() && a.baseline)
     throw InputError("--params", 0, "use --params or --baseline, not both");
   Skeleton skeleton = make_character();
@@ -68,9 +129,12 @@ void run_play(const PlayArgs& a) {
         ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
   PlaySession session(skeleton, model.get(), walk, theta);
 
+  const InputFormat format = parse_input_format(a.format, "--format");
   std::unique_ptr<FileSource> file;
-  if (!live)
-    file = std::make_unique<FileSource>(a.input, parse_input_format(a.format, "--format"), a.loop);
+  if (!live) file = open_source(skeleton, a.input, format, a.loop);
+  const auto source_name = [&] {
+    return live ? std::string("ws") : file->performance().format + ":" + file->performance().source;
+  };
   std::unique_ptr<WebServer> server;
   if (live || !a.serve.empty()) {
     WebServerConfig config;
@@ -78,28 +142,87 @@ void run_play(const PlayArgs& a) {
     config.web_root = a.web_root;
     server = WebServer::start(config);
     std::fprintf(stderr, "[kw] serving %s\n", server->url().c_str());
+    if (a.print_url) {
+      std::printf("viewer: %s (open it in a browser; Ctrl-C stops)\n", server->url().c_str());
+      std::fflush(stdout);
+    }
   }
-  ViewerStream viewer(skeleton, live ? "ws" : file->performance().format + ":" + a.input);
+  const std::map<std::string, std::string> catalog = recording_catalog(a.recordings);
+  ViewerStream viewer(skeleton, source_name());
+  {
+    std::vector<std::string> names;
+    for (const auto& [name, path] : catalog) names.push_back(name);
+    if (server) names.push_back("live");
+    // the games' names land with the games (issue 7); "none" ends one
+    viewer.set_choices(std::move(names), {"none"});
+  }
 
-  const double seconds = a.seconds > 0.0 ? a.seconds : live ? 1e9 : file->duration_s();
+  // 0 ticks: no limit (a file ends by itself unless it loops)
+  const double seconds = a.seconds > 0.0 ? a.seconds : live ? 0.0 : file->duration_s();
   const long ticks = static_cast<long>(std::lround(seconds * kPoseRateHz));
+  const auto period = std::chrono::microseconds(static_cast<long>(1e6 / kPoseRateHz));
   std::vector<PersonFrame> recorded;
   FrameSanitizer live_cleaner;
   std::vector<SanitizedFrame> cleaned;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto start = Clock::now();
+  auto next_tick = start;
+  PaceMeter pace;
+  long states = 0;
   bool paused = false;
-  for (long k = 0; k < ticks && !g_stop; ++k) {
-    if (!a.fast)
-      std::this_thread::sleep_until(
-          start + std::chrono::microseconds(static_cast<long>(k * 1e6 / kPoseRateHz)));
-    if (server) viewer.handle_commands(*server, session, paused);
+  const PersonFrame* input = nullptr;
+  // the viewer's state: after each frame and halfway through it (60 Hz)
+  const auto stream = [&] {
+    if (!server) return;
+    viewer.broadcast(*server, session, input, paused);
+    ++states;
+  };
+  for (long k = 0; (ticks == 0 || k < ticks) && !g_stop;) {
+    if (!a.fast) {
+      // paced to the clock; after a stall (or a pause) the clock restarts rather than racing
+      next_tick += period;
+      const auto now = Clock::now();
+      if (next_tick < now - 4 * period) next_tick = now;
+      std::this_thread::sleep_until(next_tick);
+    }
+    if (server) {
+      const ViewerRequests req = viewer.handle_commands(*server, session, paused);
+      if (req.recording == "live") {
+        live = true;
+        file.reset();
+        session.recalibrate();
+        viewer.set_source(source_name());
+      } else if (auto it = catalog.find(req.recording); it != catalog.end()) {
+        try {
+          file = open_source(skeleton, it->second, InputFormat::kAuto, a.loop);
+          live = false;
+          session.recalibrate();
+          viewer.set_source(source_name());
+        } catch (const InputError& e) {
+          std::fprintf(stderr, "[kw] recording %s: %s\n", req.recording.c_str(), e.what());
+        }
+      } else if (!req.recording.empty()) {
+        std::fprintf(stderr, "[kw] no recording named '%s'\n", req.recording.c_str());
+      }
+      StreamStatus status;
+      status.fps = paused ? 0.0 : pace.fps();
+      status.realtime_factor = status.fps / kPoseRateHz;
+      status.rejected = server->counters().messages_rejected;
+      if (file) {
+        const FrameSanitizerStats& f = file->sanitizer_stats();
+        status.rejected += f.dropped_duplicate + f.dropped_out_of_order;
+      }
+      viewer.set_status(status);
+    }
     if (paused) {
-      --k;
+      // the state keeps streaming so that the viewer shows the pause; in --fast too, at the
+      // clock's pace
+      if (a.fast) std::this_thread::sleep_for(period);
+      stream();
       continue;
     }
-    const PersonFrame* input = nullptr;
+    input = nullptr;
     if (live) {
       ReceivedPose received;
       cleaned.clear();
@@ -114,8 +237,10 @@ void run_play(const PlayArgs& a) {
       if (file->ended()) break;
     }
     if (input && !a.record.empty()) recorded.push_back(*input);
-    session.tick(input);
-    if (server) viewer.broadcast(*server, session, input, paused);
+    session.tick(input, stream);
+    stream();
+    pace.frame(Clock::now());
+    ++k;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (!a.record.empty()) write_recording(a.record, recorded);
@@ -157,6 +282,15 @@ void run_play(const PlayArgs& a) {
   out["realtime_factor"] = wall > 0 ? (s.frames / kPoseRateHz) / wall : 0.0;
   out["wall_s"] = wall;
   if (!a.record.empty()) out["recorded_frames"] = recorded.size();
+  if (server) {
+    const NetCounters c = server->counters();
+    out["viewer"] = {{"states", states},
+                     {"states_sent", c.states_sent},
+                     {"states_dropped", c.states_dropped},
+                     {"clients_total", c.clients_total},
+                     {"poses_received", c.poses_received},
+                     {"commands_received", c.commands_received}};
+  }
   if (!a.json)
     std::printf(
         "played %ld frames (%.1f s), %ld falls, upper body %.1f deg off, latency p99 %.3f ms\n",
@@ -165,13 +299,12 @@ void run_play(const PlayArgs& a) {
   std::printf("%s\n", out.dump().c_str());
 }
 
-}  // namespace
-
 void add_play_command(CLI::App& app) {
   auto a = std::make_shared<PlayArgs>();
   auto* cmd = app.add_subcommand("play", "a person's poses (a file or live) drive the biped");
   cmd->add_option("--input", a->input,
-                  "performance file, or 'ws' for live poses over the WebSocket")
+                  "performance file, routine:NAME (" + join_names(performance_names()) +
+                      "), or 'ws' for live poses over the WebSocket")
       ->required();
   cmd->add_option("--format", a->format, "input format: " + input_format_names());
   cmd->add_option("--params", a->params, "parameter table (θ blended at the person's P)");
@@ -186,6 +319,9 @@ void add_play_command(CLI::App& app) {
       "--serve", a->serve,
       "serve the viewer and the pose WebSocket on HOST:PORT (default 127.0.0.1:8080 for ws)");
   cmd->add_option("--web-root", a->web_root, "the viewer's files");
+  cmd->add_option(
+      "--recordings", a->recordings,
+      "a folder of performance files the viewer may choose from (besides the routines)");
   cmd->callback([a] { run_play(*a); });
 }
 

@@ -1,12 +1,20 @@
 // kinectwalker render [walk options] [--seconds S] [--frames N] --out FILE.png
 // Simulates like `walk`, then draws the walk offscreen with MuJoCo's renderer: a contact sheet
 // (PNG) and, where ffmpeg is installed, an MP4 beside it (FILE.mp4).
+// With --performance NAME it draws one of the project's scripted routines instead (no
+// simulation: the character posed as the performer, seen from the front like a webcam would) —
+// the person in the browser tests' fake webcam video.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "app/commands.h"
 #include "app/walk_setup.h"
+#include "character/character.h"
+#include "character/mjcf.h"
+#include "core/error.h"
+#include "performer/performance_script.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
 
@@ -19,9 +27,56 @@ struct RenderArgs {
   int sheet_frames = 12;  // pictures in the contact sheet
   int width = 480, height = 360;
   bool video = true;
+  std::string performance;          // a routine (performer/performance_script.h) instead of a walk
+  double from_s = 0.0, to_s = 0.0;  // its part to draw; to 0: to its end
 };
 
+// The routine's poses at 30 Hz, frontal, as a contact sheet and an MP4.
+void run_render_performance(const RenderArgs& a) {
+  const Skeleton sk = make_character();
+  ModelPtr model = load_model(make_mjcf(sk));
+  std::vector<PerformanceKey> keys;
+  try {
+    keys = performance_keys(a.performance);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--performance", 0, e.what());
+  }
+  RenderOptions ro = default_render_options();
+  ro.width = a.width;
+  ro.height = a.height;
+  ro.azimuth = 180.0;  // from straight ahead, as a webcam in front of the person
+  ro.elevation = -5.0;
+  ro.distance = 3.2;
+  OffscreenRenderer renderer(model.get(), ro);
+  DataPtr data = make_data(model.get());
+  const double to = a.to_s > 0.0 ? a.to_s : keys.back().t;
+  std::vector<Image> frames;
+  const int n_frames = static_cast<int>(std::floor((to - a.from_s) * kPoseRateHz + 1e-6)) + 1;
+  if (a.from_s < 0.0 || n_frames < 1) throw InputError("--from", 0, "need 0 <= --from <= --to");
+  for (int f = 0; f < n_frames; ++f) {
+    const double t = a.from_s + f / kPoseRateHz;
+    pose_to_qpos(sk, model.get(), performance_pose(sk, performance_key_at(keys, t)), data->qpos);
+    mj_forward(model.get(), data.get());
+    frames.push_back(renderer.render(data.get()));
+  }
+  const auto parent = std::filesystem::path(a.out).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  const int n = std::max(1, a.sheet_frames);
+  std::vector<Image> picked;
+  for (int i = 0; i < n; ++i)
+    picked.push_back(frames[std::min(frames.size() - 1, i * frames.size() / n)]);
+  write_png(contact_sheet(picked, std::min(n, 4), 4), a.out);
+  std::printf("%s, %.2f..%.2f s: %zu frames; contact sheet %s\n", a.performance.c_str(), a.from_s,
+              to, frames.size(), a.out.c_str());
+  if (a.video && ffmpeg_available()) {
+    const std::string mp4 = std::filesystem::path(a.out).replace_extension(".mp4").string();
+    encode_mp4(frames, kPoseRateHz, mp4);
+    std::printf("video: %s (%zu frames at 30 Hz)\n", mp4.c_str(), frames.size());
+  }
+}
+
 void run_render(const RenderArgs& a) {
+  if (!a.performance.empty()) return run_render_performance(a);
   WalkSetup w = make_walk_setup(a.walk);
   RolloutOptions o = w.rollout;
   o.seconds = a.walk.seconds > 0 ? a.walk.seconds : 6.0;
@@ -80,6 +135,15 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", args->width, "frame width in pixels (default 480)");
   cmd->add_option("--height", args->height, "frame height in pixels (default 360)");
   cmd->add_flag("!--no-video", args->video, "skip the MP4");
+  cmd->add_option(
+      "--performance", args->performance,
+      "draw a scripted routine (posed, not simulated) from the front instead: " + [] {
+        std::string s;
+        for (const std::string& n : performance_names()) s += (s.empty() ? "" : ", ") + n;
+        return s;
+      }());
+  cmd->add_option("--from", args->from_s, "with --performance: start time, s");
+  cmd->add_option("--to", args->to_s, "with --performance: end time, s (default: its end)");
   cmd->callback([args] { run_render(*args); });
 }
 

@@ -1,9 +1,14 @@
 #include "live/file_source.h"
 
+#include <utility>
+
 namespace kw {
 
 FileSource::FileSource(const std::string& path, InputFormat format, bool loop)
-    : performance_(read_performance(path, format)), loop_(loop) {
+    : FileSource(read_performance(path, format), loop) {}
+
+FileSource::FileSource(Performance performance, bool loop)
+    : performance_(std::move(performance)), loop_(loop) {
   SanitizedPerformance s = sanitize_frames(performance_.frames);
   frames_ = std::move(s.frames);
   stats_ = s.stats;

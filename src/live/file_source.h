@@ -14,6 +14,8 @@ namespace kw {
 class FileSource {
  public:
   FileSource(const std::string& path, InputFormat format, bool loop);
+  // a performance already in memory (the project's scripted routines)
+  FileSource(Performance performance, bool loop);
 
   // the frame for the next tick, or nullptr when it is missing (or the source has ended)
   const PersonFrame* next();

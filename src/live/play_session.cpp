@@ -59,7 +59,7 @@ void PlaySession::edit_reference(Pose& reference) {
   p_ = clamp_to_grid(p_raw_);
 }
 
-void PlaySession::tick(const PersonFrame* input) {
+void PlaySession::tick(const PersonFrame* input, const std::function<void()>& mid_frame) {
   const auto t0 = Clock::now();
   const double dt = 1.0 / walk_->fps();
   ++stats_.frames;
@@ -100,7 +100,7 @@ void PlaySession::tick(const PersonFrame* input) {
   // θ for the P of the last edit (one frame behind: the edit runs inside the controller)
   theta_ = theta_source_.at(p_);
   const double before_step_ms = ms_since(t0);
-  const WalkerFrame f = walker_.step(theta_);
+  const WalkerFrame f = walker_.step(theta_, mid_frame);
   if (input) stats_.latency_ms.push_back(before_step_ms + f.control_ms);
 
   if (person_ && weight_ >= 1.0) {

@@ -6,6 +6,7 @@
 // play goes on (counted).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -51,8 +52,9 @@ class PlaySession {
               std::shared_ptr<const ReferenceMotion> walk, ThetaSource theta,
               PlayOptions options = {});
 
-  // One 30 Hz step with the newest input frame, or nullptr when none arrived in time.
-  void tick(const PersonFrame* input);
+  // One 30 Hz step with the newest input frame, or nullptr when none arrived in time;
+  // `mid_frame`, if given, runs halfway through the frame's physics (viewers stream at 60 Hz).
+  void tick(const PersonFrame* input, const std::function<void()>& mid_frame = {});
 
   // Upright again on the walk where the biped is now (not counted as a fall).
   void reset();

@@ -1,5 +1,6 @@
 #include "live/viewer_stream.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -17,8 +18,24 @@ nlohmann::json vec(const Vec3& v) {
 
 ViewerStream::ViewerStream(const Skeleton& skeleton, std::string source) : skeleton_(skeleton) {
   state_.input.source = std::move(source);
+  build_scene();
+}
+
+void ViewerStream::set_choices(std::vector<std::string> recordings,
+                               std::vector<std::string> games) {
+  recordings_ = std::move(recordings);
+  games_ = std::move(games);
+  build_scene();
+}
+
+void ViewerStream::set_source(std::string source) {
+  state_.input.source = std::move(source);
+  build_scene();
+}
+
+void ViewerStream::build_scene() {
   nlohmann::json bodies = nlohmann::json::array();
-  for (const Body& b : skeleton.bodies) {
+  for (const Body& b : skeleton_.bodies) {
     nlohmann::json g;
     g["shape"] = b.geom.shape == Shape::kCapsule ? "capsule"
                  : b.geom.shape == Shape::kBox   ? "box"
@@ -29,14 +46,16 @@ ViewerStream::ViewerStream(const Skeleton& skeleton, std::string source) : skele
     g["half_size"] = vec(b.geom.half_size);
     bodies.push_back({{"name", b.name}, {"parent", b.parent}, {"geom", g}});
   }
-  scene_ = nlohmann::json{{"type", "scene"}, {"version", 1}, {"bodies", bodies}}.dump();
+  scene_ = nlohmann::json{{"type", "scene"},           {"version", 1},
+                          {"bodies", bodies},          {"source", state_.input.source},
+                          {"recordings", recordings_}, {"games", games_}}
+               .dump();
+  scene_changed_ = true;
 }
 
-std::string ViewerStream::scene_message() const {
-  return scene_;
-}
-
-void ViewerStream::handle_commands(WebServer& server, PlaySession& session, bool& paused) {
+ViewerRequests ViewerStream::handle_commands(WebServer& server, PlaySession& session,
+                                             bool& paused) {
+  ViewerRequests requests;
   ControlCommand c;
   while (server.pop_command(&c)) {
     switch (c.kind) {
@@ -60,16 +79,28 @@ void ViewerStream::handle_commands(WebServer& server, PlaySession& session, bool
         break;
       }
       case ControlKind::kGame:
+        requests.game = c.name;
+        break;
       case ControlKind::kRecording:
-        break;  // handled by the loop that owns games and sources
+        requests.recording = c.name;
+        break;
     }
   }
+  return requests;
 }
 
 void ViewerStream::broadcast(WebServer& server, const PlaySession& session,
                              const PersonFrame* input, bool paused) {
-  if (broadcasts_++ % 30 == 0) server.broadcast(scene_);
+  // the scene to newcomers at once (a state may overtake it for a busy client: the next
+  // second's copy covers that) and to everyone about once a second
+  const std::uint64_t clients = server.counters().clients_total;
+  if (broadcasts_++ % 60 == 0 || clients != clients_seen_ || scene_changed_) {
+    server.broadcast(scene_);
+    clients_seen_ = clients;
+    scene_changed_ = false;
+  }
   const Simulation& sim = session.walker().simulation();
+  if (input) last_input_time_s_ = sim.time();
   const GlobalPose g = forward_kinematics(skeleton_, sim.pose());
   state_.time_s = sim.time();
   state_.body_positions.assign(g.positions.begin(), g.positions.end());
@@ -101,6 +132,10 @@ void ViewerStream::broadcast(WebServer& server, const PlaySession& session,
   state_.input.frames = session.stats().input_frames;
   state_.input.reused = session.stats().input_frames_reused;
   state_.input.tracking = session.person_weight() >= 1.0;
+  state_.input.rejected = status_.rejected;
+  state_.input.seconds_since_frame = std::max(0.0, sim.time() - last_input_time_s_);
+  state_.fps = status_.fps;
+  state_.realtime_factor = status_.realtime_factor;
   server.broadcast(write_state_message(state_));
 }
 

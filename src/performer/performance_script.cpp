@@ -165,6 +165,13 @@ Pose performance_pose(const Skeleton& sk, const PerformanceKey& k) {
   return p;
 }
 
+PerformanceKey performance_key_at(const std::vector<PerformanceKey>& keys, double t) {
+  if (keys.size() < 2) return keys.empty() ? PerformanceKey{} : keys[0];
+  size_t i = 0;
+  while (i + 2 < keys.size() && keys[i + 1].t <= t) ++i;
+  return blend(keys[i], keys[i + 1], t);
+}
+
 std::vector<PersonFrame> render_performance(const Skeleton& sk, const std::string& name,
                                             const VirtualCamera& camera, double noise_m,
                                             unsigned seed) {

@@ -28,6 +28,9 @@ const std::vector<std::string>& performance_names();
 // unknown name.
 std::vector<PerformanceKey> performance_keys(const std::string& name);
 
+// The routine's key at time `t` (s), blended between its neighbours; the last key after the end.
+PerformanceKey performance_key_at(const std::vector<PerformanceKey>& keys, double t);
+
 // The character's pose at `key` (standing at the origin, facing +x).
 Pose performance_pose(const Skeleton& skeleton, const PerformanceKey& key);
 

@@ -10,3 +10,19 @@ add_test(NAME cli.bad_bvh_is_an_error COMMAND kinectwalker reference ${PROJECT_S
 set_tests_properties(cli.bad_bvh_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.bad_option_is_an_error COMMAND kinectwalker walk --P 1,x,3)
 set_tests_properties(cli.bad_option_is_an_error PROPERTIES WILL_FAIL TRUE)
+# the viewer's side of play and demo: served on a free port, the state streamed at 60 Hz (two
+# states per 30 Hz frame), the URL printed
+add_test(NAME cli.play_serves_states
+         COMMAND kinectwalker play --input routine:wave --seconds 2 --fast --serve 127.0.0.1:0 --json)
+set_tests_properties(cli.play_serves_states PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"frames\":60,.*\"viewer\":\\{[^}]*\"states\":120")
+add_test(NAME cli.demo_prints_the_viewer_url
+         COMMAND kinectwalker demo --fast --seconds 2 --serve 127.0.0.1:0)
+set_tests_properties(cli.demo_prints_the_viewer_url PROPERTIES PASS_REGULAR_EXPRESSION
+  "base walk .*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
+add_test(NAME cli.unknown_routine_is_an_error COMMAND kinectwalker play --input routine:nope)
+set_tests_properties(cli.unknown_routine_is_an_error PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.render_performance
+         COMMAND kinectwalker render --performance wave --from 0 --to 0.3 --no-video --frames 2
+                 --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/performance.png)
+set_tests_properties(cli.render_performance PROPERTIES PASS_REGULAR_EXPRESSION "wave, 0.00..0.30 s: 10 frames")

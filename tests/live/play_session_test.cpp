@@ -55,6 +55,17 @@ TEST(PlaySession, CalibratesThenCopiesTheWave) {
   EXPECT_EQ(s.stats().latency_ms.size(), frames.size());
 }
 
+TEST(PlaySession, MidFrameRunsOnceHalfwayThroughEachTick) {
+  PlaySession s = session();
+  std::vector<double> at;
+  for (int k = 0; k < 3; ++k)
+    s.tick(nullptr, [&] { at.push_back(s.walker().simulation().time()); });
+  ASSERT_EQ(at.size(), 3u);
+  // halfway through the 30 Hz frame: the viewer's 60 Hz state
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(at[k], (k + 0.5) / kPoseRateHz, 1.5e-3);
+  EXPECT_NEAR(s.walker().simulation().time(), 3.0 / kPoseRateHz, 1e-9);
+}
+
 TEST(PlaySession, MissingFramesAreReusedAndCounted) {
   const auto frames = render_performance(world().sk, "wave");
   auto p = pointers(frames);

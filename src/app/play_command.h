@@ -1,0 +1,32 @@
+// ./kw play's loop, shared with ./kw demo (which plays the mixed routine with the viewer on).
+#pragma once
+
+#include <string>
+
+namespace kw::app {
+
+struct PlayArgs {
+  // a performance file, "routine:NAME" (the project's scripted routines,
+  // performer/performance_script.h) or "ws" (live poses over the WebSocket)
+  std::string input;
+  std::string format = "auto";
+  std::string params;
+  bool baseline = false;
+  bool fast = false;     // as fast as possible instead of paced to the clock
+  double seconds = 0.0;  // 0: the input's length (forever for "ws")
+  bool loop = false;
+  std::string record;
+  bool json = false;
+  std::string serve;  // HOST:PORT of the viewer and the pose WebSocket; empty: off (but for ws)
+  std::string web_root = std::string(KW_DATA_DIR) + "/../web";
+  // a folder whose performance files the viewer's recording chooser offers (besides the
+  // routines)
+  std::string recordings;
+  bool print_url = false;  // "viewer: URL" on stdout once serving
+};
+
+// Plays and prints the result (one JSON line; a summary line before it unless args.json).
+// Throws InputError for bad arguments or input.
+void run_play(const PlayArgs& args);
+
+}  // namespace kw::app
