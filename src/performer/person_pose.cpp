@@ -24,6 +24,8 @@ Quat segment_orientation(const Vec3& a, const Vec3& A, const Vec3& b, const Vec3
 
 PersonPose person_pose(const PersonFrame& f, const Calibration& c) {
   PersonPose p;
+  // the legs' entries too: they are never set, but copied and checked for finiteness
+  p.orientation.fill(Quat::Identity());
   for (int j = 0; j < kJointCount; ++j) p.joints[j] = c.to_world(f.positions[j]);
   auto at = [&](Joint j) { return p.joints[static_cast<int>(j)]; };
   p.upper_body_tracked = f.body_present;
