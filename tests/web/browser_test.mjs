@@ -162,11 +162,6 @@ async function viewerChecks() {
   const p2 = await plotHash();
   check(p1.h !== p2.h && p2.draws > p1.draws && p2.n > 30, `the plots update (${p2.draws - p1.draws} redraws in 0.5 s, ${p2.n} samples)`);
 
-  if (args.screenshot) {
-    await page.screenshot({ path: args.screenshot });
-    console.log(`     screenshot: ${args.screenshot}`);
-  }
-
   // reset: the biped starts over on the walk (its simulation time starts again)
   const last = () => page.evaluate(() => window.kwViewer.stats.last);
   const before = (await last()).time;
@@ -181,6 +176,11 @@ async function viewerChecks() {
   const c1 = await until('the controller switch', async () => { const s = await last(); return s.controller !== c0 && s.controller; }, 5000)
     .catch(() => null);
   check(c1 !== null, `controller switch: the server reports ${c0} -> ${c1}${table ? '' : ' (no table: cannot switch)'}`);
+  if (args.screenshot) {
+    await sleep(4000);  // some seconds of plots
+    await page.screenshot({ path: args.screenshot });
+    console.log(`     screenshot: ${args.screenshot}`);
+  }
 
   // pause and resume
   await page.click('#pause');
@@ -269,15 +269,17 @@ async function webcamChecks() {
     return s.input_health.frames > 30 && s.input.present && s.input_health.tracking && s;
   }), 30000).catch(() => null);
   check(copying !== null, `the server receives them: ${copying ? copying.input_health.frames : 0} input frames, tracking`);
-  const copied = [];
-  for (let i = 0; i < 10; ++i) {
-    copied.push(armAngleDeg(await viewer.evaluate(() => window.kwViewer.stats.last), index));
+  // over the video's arm raise (it loops every 7.2 s): the largest change from the walking arm
+  const mean = (v) => v.reduce((sum, x) => sum + x, 0) / v.length;
+  const walkingMean = mean(walking);
+  let largest = 0;
+  for (let i = 0; i < 40 && largest < 60; ++i) {
+    const s = await viewer.evaluate(() => window.kwViewer.stats.last);
+    largest = Math.max(largest, Math.abs(armAngleDeg(s, index) - walkingMean));
     await sleep(100);
   }
-  const mean = (v) => v.reduce((s, x) => s + x, 0) / v.length;
-  check(Math.abs(mean(copied) - mean(walking)) > 25,
-    `the biped's right arm follows the video: ${mean(walking).toFixed(0)} deg from the chest while walking, ` +
-    `${mean(copied).toFixed(0)} deg copying`);
+  check(largest > 45, `the biped's right arm follows the video: ${walkingMean.toFixed(0)} deg from the chest ` +
+    `while walking, up to ${largest.toFixed(0)} deg away from that while copying`);
   const pageErrors = errors.filter((e) => !/WebSocket connection .* failed/.test(e));
   check(pageErrors.length === 0, `webcam page: no console errors (${pageErrors.slice(0, 3).join(' | ')})`);
   await close(context);

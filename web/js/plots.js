@@ -25,16 +25,13 @@ export class Plots {
     this.draws = 0;
   }
 
-  // one state; a jump back in time (a restart of the server) starts the history over
-  add(state) {
-    const t = state.time;
-    const last = this.samples[this.samples.length - 1];
-    if (last && t < last.t - 0.5) this.samples = [];
-    if (last && Math.abs(t - last.t) < 1e-6) return;
+  // one state, plotted at the time it arrived (the simulation's own clock starts over at each
+  // reset and fall; the page's does not)
+  add(state, nowS = performance.now() / 1000) {
     const P = state.P || [0, 0, 0];
-    this.samples.push({ t, px: Math.abs(P[0] ?? 0), py: P[1] ?? 0, pz: P[2] ?? 0,
+    this.samples.push({ t: nowS, px: Math.abs(P[0] ?? 0), py: P[1] ?? 0, pz: P[2] ?? 0,
       theta: state.theta || [], pelvis: state.pelvis_height ?? 0 });
-    while (this.samples.length && this.samples[0].t < t - WINDOW_S) this.samples.shift();
+    while (this.samples.length && this.samples[0].t < nowS - WINDOW_S) this.samples.shift();
     this.dirty = true;
   }
 

@@ -24,6 +24,25 @@ function colour(hex) {
   return new THREE.MeshStandardMaterial({ color: hex, roughness: 0.7, metalness: 0.0 });
 }
 
+// a 1 m square of ground with its grid line along two edges, repeated over the ground
+function groundMaterial() {
+  const size = 128, line = 3;
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = size;
+  const ctx = canvas.getContext('2d');
+  ctx.fillStyle = '#cfc9bb';
+  ctx.fillRect(0, 0, size, size);
+  ctx.fillStyle = '#8d877a';
+  ctx.fillRect(0, 0, size, line);
+  ctx.fillRect(0, 0, line, size);
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+  texture.repeat.set(GROUND_SIZE, GROUND_SIZE);
+  texture.anisotropy = 8;
+  return new THREE.MeshStandardMaterial({ map: texture, roughness: 0.9 });
+}
+
 export class SceneView {
   constructor(canvas) {
     this.canvas = canvas;
@@ -50,12 +69,11 @@ export class SceneView {
     c.far = 12;
     this.scene.add(this.sun, this.sun.target);
 
-    this.ground = new THREE.Mesh(new THREE.PlaneGeometry(GROUND_SIZE, GROUND_SIZE), colour(0xc9c3b5));
+    // the ground: one metre grid squares drawn into a repeating texture (lines that are part of
+    // the ground take its shadows and look the same in every renderer)
+    this.ground = new THREE.Mesh(new THREE.PlaneGeometry(GROUND_SIZE, GROUND_SIZE), groundMaterial());
     this.ground.receiveShadow = true;
-    this.grid = new THREE.GridHelper(GROUND_SIZE, GROUND_SIZE, 0x7a7466, 0xa39d8f);
-    this.grid.rotation.x = Math.PI / 2;  // GridHelper lies in x-z; the ground is x-y
-    this.grid.position.z = 0.001;
-    this.scene.add(this.ground, this.grid);
+    this.scene.add(this.ground);
 
     this.bodies = [];  // one group per body, in the state's order
     this.character = new THREE.Group();
@@ -176,9 +194,8 @@ export class SceneView {
     this.camera.lookAt(this.target);
     this.sun.position.set(this.target.x - 1.0, this.target.y - 2.0, 5.0);
     this.sun.target.position.set(this.target.x, this.target.y, 0);
-    const gx = Math.round(this.target.x), gy = Math.round(this.target.y);
-    this.ground.position.set(gx, gy, 0);
-    this.grid.position.set(gx, gy, 0.001);
+    // the ground moves along in whole metres, so its grid stays put under the walker
+    this.ground.position.set(Math.round(this.target.x), Math.round(this.target.y), 0);
     this.renderer.render(this.scene, this.camera);
   }
 }

@@ -48,6 +48,9 @@ async function openCamera(video) {
   video.srcObject = stream;
   await video.play();
   await new Promise((r) => (video.readyState >= 2 ? r() : (video.onloadeddata = r)));
+  // pose-detection takes the image's size from the element's width and height attributes
+  video.width = video.videoWidth;
+  video.height = video.videoHeight;
 }
 
 function drawOverlay(ctx, video, pose) {
