@@ -170,12 +170,15 @@ void run_play(const PlayArgs& a) {
   auto next_tick = start;
   PaceMeter pace;
   long states = 0;
+  double stream_s = 0.0;  // wall time spent building and offering states (the viewer's cost)
   bool paused = false;
   const PersonFrame* input = nullptr;
   // the viewer's state: after each frame and halfway through it (60 Hz)
   const auto stream = [&] {
     if (!server) return;
+    const auto t0 = Clock::now();
     viewer.broadcast(*server, session, input, paused);
+    stream_s += std::chrono::duration<double>(Clock::now() - t0).count();
     ++states;
   };
   for (long k = 0; (ticks == 0 || k < ticks) && !g_stop;) {
@@ -285,6 +288,8 @@ void run_play(const PlayArgs& a) {
   if (server) {
     const NetCounters c = server->counters();
     out["viewer"] = {{"states", states},
+                     {"stream_s", stream_s},
+                     {"stream_share", wall > 0 ? stream_s / wall : 0.0},
                      {"states_sent", c.states_sent},
                      {"states_dropped", c.states_dropped},
                      {"clients_total", c.clients_total},

@@ -4,6 +4,7 @@
 // With --performance NAME it draws one of the project's scripted routines instead (no
 // simulation: the character posed as the performer, seen from the front like a webcam would) —
 // the person in the browser tests' fake webcam video.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -31,6 +32,15 @@ struct RenderArgs {
   double from_s = 0.0, to_s = 0.0;  // its part to draw; to 0: to its end
 };
 
+// rgba of the performer's skin and clothes
+struct PersonColours {
+  std::array<float, 4> skin = {0.87f, 0.67f, 0.53f, 1.0f};
+  std::array<float, 4> shirt = {0.20f, 0.35f, 0.65f, 1.0f};
+  std::array<float, 4> trousers = {0.18f, 0.18f, 0.22f, 1.0f};
+  std::array<float, 4> shoes = {0.08f, 0.08f, 0.08f, 1.0f};
+};
+constexpr PersonColours person_colours;
+
 // The routine's poses at 30 Hz, frontal, as a contact sheet and an MP4.
 void run_render_performance(const RenderArgs& a) {
   const Skeleton sk = make_character();
@@ -41,12 +51,27 @@ void run_render_performance(const RenderArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw InputError("--performance", 0, e.what());
   }
+  // dressed like a person, so that a pose estimator takes it for one: skin, a shirt, trousers
+  for (int g = 0; g < model->ngeom; ++g) {
+    if (model->geom_bodyid[g] == 0) continue;  // the floor keeps its checker
+    const char* body = mj_id2name(model.get(), mjOBJ_BODY, model->geom_bodyid[g]);
+    if (!body) continue;
+    const std::string name = body;
+    const auto has = [&](const char* part) { return name.find(part) != std::string::npos; };
+    const std::array<float, 4> rgba = has("head") || has("forearm") ? person_colours.skin
+                                      : has("chest") || has("abdomen") || has("upper_arm")
+                                          ? person_colours.shirt
+                                      : has("foot") ? person_colours.shoes
+                                                    : person_colours.trousers;
+    std::copy(rgba.begin(), rgba.end(), model->geom_rgba + 4 * g);
+  }
   RenderOptions ro = default_render_options();
   ro.width = a.width;
   ro.height = a.height;
   ro.azimuth = 180.0;  // from straight ahead, as a webcam in front of the person
   ro.elevation = -5.0;
-  ro.distance = 3.2;
+  ro.distance = 3.0;
+  ro.lookat_height = 1.0;
   OffscreenRenderer renderer(model.get(), ro);
   DataPtr data = make_data(model.get());
   const double to = a.to_s > 0.0 ? a.to_s : keys.back().t;

@@ -1,7 +1,9 @@
 #include "net/state_message.h"
 
+#include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "net/client_message.h"
 
@@ -9,25 +11,53 @@ namespace kw {
 
 namespace {
 
-using nlohmann::json;
+// The message is written straight into one string (60 of them a second, beside the simulation):
+// nlohmann::json's tree of small allocations cost ~5 % of a frame's simulation time.
+class Writer {
+ public:
+  explicit Writer(std::string& out) : out_(out) {}
 
-// round to a step so the shortest decimal form is short; non-finite values become null
-json rounded(double value, double step) {
-  if (!std::isfinite(value)) return nullptr;
-  return std::round(value / step) * step;
-}
+  void raw(std::string_view s) { out_.append(s); }
+  // a number as the shortest text that reads back the same; non-finite values become null
+  void number(double v) {
+    if (!std::isfinite(v)) return raw("null");
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out_.append(buf, r.ptr);
+  }
+  void integer(long long v) {
+    char buf[24];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out_.append(buf, r.ptr);
+  }
+  // round to a step so the shortest decimal form is short
+  void rounded(double v, double step) {
+    number(std::isfinite(v) ? std::round(v / step) * step : v);
+  }
+  // about `digits` significant digits
+  void significant(double v, int digits) {
+    if (!std::isfinite(v) || v == 0.0) return number(v == 0.0 ? 0.0 : v);
+    const double magnitude = std::floor(std::log10(std::fabs(v)));
+    rounded(v, std::pow(10.0, magnitude - digits + 1));
+  }
+  void vec3(const Vec3& v, double step) {
+    raw("[");
+    rounded(v.x(), step);
+    raw(",");
+    rounded(v.y(), step);
+    raw(",");
+    rounded(v.z(), step);
+    raw("]");
+  }
+  void boolean(bool b) { raw(b ? "true" : "false"); }
+  // a string, escaped (invalid UTF-8 in the loop's strings replaced rather than thrown on)
+  void string(const std::string& s) {
+    raw(nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  }
 
-// a number to about `digits` significant digits
-json significant(double value, int digits) {
-  if (!std::isfinite(value)) return nullptr;
-  if (value == 0.0) return 0.0;
-  const double magnitude = std::floor(std::log10(std::fabs(value)));
-  return rounded(value, std::pow(10.0, magnitude - digits + 1));
-}
-
-json vec3(const Vec3& v, double step) {
-  return json::array({rounded(v.x(), step), rounded(v.y(), step), rounded(v.z(), step)});
-}
+ private:
+  std::string& out_;
+};
 
 }  // namespace
 
@@ -35,48 +65,80 @@ std::string write_state_message(const StateMessage& state) {
   constexpr double kPositionStep_m = 1e-4;
   constexpr double kQuaternionStep = 1e-5;
 
-  json message = {{"type", "state"}, {"version", kProtocolVersion}};
-  message["time"] = rounded(state.time_s, 1e-4);
+  std::string text;
+  text.reserve(4096);
+  Writer w(text);
+  w.raw("{\"type\":\"state\",\"version\":");
+  w.integer(kProtocolVersion);
+  w.raw(",\"time\":");
+  w.rounded(state.time_s, 1e-4);
 
-  json positions = json::array();
-  for (const Vec3& p : state.body_positions) positions.push_back(vec3(p, kPositionStep_m));
-  json orientations = json::array();
-  for (const Quat& q : state.body_orientations) {
-    orientations.push_back(
-        json::array({rounded(q.w(), kQuaternionStep), rounded(q.x(), kQuaternionStep),
-                     rounded(q.y(), kQuaternionStep), rounded(q.z(), kQuaternionStep)}));
+  w.raw(",\"bodies\":{\"pos\":[");
+  for (size_t i = 0; i < state.body_positions.size(); ++i) {
+    if (i) w.raw(",");
+    w.vec3(state.body_positions[i], kPositionStep_m);
   }
-  message["bodies"] = {{"pos", std::move(positions)}, {"quat", std::move(orientations)}};
-
-  json input = {{"present", state.input_present}};
+  w.raw("],\"quat\":[");
+  for (size_t i = 0; i < state.body_orientations.size(); ++i) {
+    const Quat& q = state.body_orientations[i];
+    w.raw(i ? ",[" : "[");
+    w.rounded(q.w(), kQuaternionStep);
+    w.raw(",");
+    w.rounded(q.x(), kQuaternionStep);
+    w.raw(",");
+    w.rounded(q.y(), kQuaternionStep);
+    w.raw(",");
+    w.rounded(q.z(), kQuaternionStep);
+    w.raw("]");
+  }
+  w.raw("]},\"input\":{\"present\":");
+  w.boolean(state.input_present);
   if (state.input_present) {
-    json joints = json::array();
-    json tracking = json::array();
+    w.raw(",\"joints\":[");
     for (int j = 0; j < kJointCount; ++j) {
-      joints.push_back(vec3(state.input_joints[j], kPositionStep_m));
-      tracking.push_back(static_cast<int>(state.input_tracking[j]));
+      if (j) w.raw(",");
+      w.vec3(state.input_joints[j], kPositionStep_m);
     }
-    input["joints"] = std::move(joints);
-    input["tracking"] = std::move(tracking);
+    w.raw("],\"tracking\":[");
+    for (int j = 0; j < kJointCount; ++j) {
+      if (j) w.raw(",");
+      w.integer(static_cast<int>(state.input_tracking[j]));
+    }
+    w.raw("]");
   }
-  message["input"] = std::move(input);
-
-  message["P"] = vec3(state.p, kPositionStep_m);
-  json theta = json::array();
-  for (double t : state.theta) theta.push_back(significant(t, 5));
-  message["theta"] = std::move(theta);
-  message["pelvis_height"] = rounded(state.pelvis_height_m, kPositionStep_m);
-  message["fps"] = rounded(state.fps, 0.1);
-  message["realtime_factor"] = significant(state.realtime_factor, 4);
-  message["falls"] = state.falls;
-  message["paused"] = state.paused;
-  message["controller"] = controller_choice_name(state.controller);
-  message["input_health"] = {
-      {"source", state.input.source},     {"frames", state.input.frames},
-      {"reused", state.input.reused},     {"rejected", state.input.rejected},
-      {"tracking", state.input.tracking}, {"age", rounded(state.input.seconds_since_frame, 1e-3)}};
-  // replace invalid UTF-8 in the loop's strings rather than throw
-  return message.dump(-1, ' ', false, json::error_handler_t::replace);
+  w.raw("},\"P\":");
+  w.vec3(state.p, kPositionStep_m);
+  w.raw(",\"theta\":[");
+  for (size_t i = 0; i < state.theta.size(); ++i) {
+    if (i) w.raw(",");
+    w.significant(state.theta[i], 5);
+  }
+  w.raw("],\"pelvis_height\":");
+  w.rounded(state.pelvis_height_m, kPositionStep_m);
+  w.raw(",\"fps\":");
+  w.rounded(state.fps, 0.1);
+  w.raw(",\"realtime_factor\":");
+  w.significant(state.realtime_factor, 4);
+  w.raw(",\"falls\":");
+  w.integer(state.falls);
+  w.raw(",\"paused\":");
+  w.boolean(state.paused);
+  w.raw(",\"controller\":");
+  w.string(controller_choice_name(state.controller));
+  w.raw(",\"input_health\":{\"source\":");
+  w.string(state.input.source);
+  w.raw(",\"frames\":");
+  w.integer(static_cast<long long>(state.input.frames));
+  w.raw(",\"reused\":");
+  w.integer(static_cast<long long>(state.input.reused));
+  w.raw(",\"rejected\":");
+  w.integer(static_cast<long long>(state.input.rejected));
+  w.raw(",\"tracking\":");
+  w.boolean(state.input.tracking);
+  w.raw(",\"age\":");
+  w.rounded(state.input.seconds_since_frame, 1e-3);
+  w.raw("}}");
+  return text;
 }
 
 }  // namespace kw
