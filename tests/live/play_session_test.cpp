@@ -5,6 +5,8 @@
 
 #include "character/character.h"
 #include "character/mjcf.h"
+#include "input/recording.h"
+#include "live/file_source.h"
 #include "live/play_session.h"
 #include "motion/retarget.h"
 #include "performer/performance_script.h"
@@ -141,6 +143,33 @@ TEST(PlaySession, AFallResetsTheBipedUprightAndPlayGoesOn) {
   for (int i = 0; i < 90; ++i) s.tick(nullptr);
   EXPECT_GE(s.stats().falls, 1);
   EXPECT_GT(s.walker().simulation().root_position().z(), 0.7);  // up again
+}
+
+}  // namespace
+}  // namespace kw
+
+namespace kw {
+namespace {
+
+TEST(PlaySession, ARecordedSessionReplaysExactly) {
+  // play a file, recording the frames the loop used; replay the recording: the same run
+  const std::string wave = std::string(KW_DATA_DIR) + "/performances/wave.csv";
+  FileSource source(wave, InputFormat::kAuto, false);
+  PlaySession a = session();
+  std::vector<PersonFrame> recorded;
+  while (!source.ended()) {
+    const PersonFrame* f = source.next();
+    if (f) recorded.push_back(*f);
+    a.tick(f);
+  }
+  const std::string rec = ::testing::TempDir() + "/replay.rec";
+  write_recording(rec, recorded);
+  FileSource replay(rec, InputFormat::kAuto, false);
+  PlaySession b = session();
+  while (!replay.ended()) b.tick(replay.next());
+  EXPECT_EQ(a.stats().frames, b.stats().frames);
+  EXPECT_EQ(a.stats().falls, b.stats().falls);
+  EXPECT_EQ(a.walker().simulation().qpos(), b.walker().simulation().qpos());
 }
 
 }  // namespace
