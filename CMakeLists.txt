@@ -18,12 +18,29 @@ find_package(Threads REQUIRED)
 
 include(cmake/kw.cmake)
 
+# Fuzzing build (issue 8, fuzz/CMakeLists.txt): clang, every library with AddressSanitizer and
+# UBSan and libFuzzer's coverage, in a build folder of its own (./kw fuzz configures build-fuzz/).
+# The normal build leaves this off and is unchanged.
+option(KW_FUZZ "build the libFuzzer targets of fuzz/ with sanitizers (clang only)" OFF)
+if(KW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "KW_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++ ...)")
+  endif()
+  # UBSan findings stop the run like a crash, so libFuzzer keeps the input
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(KW_WITH_MPI OFF CACHE BOOL "" FORCE)
+endif()
+
 # Where the tests find data: the project's own and the shared folder beside the checkout.
 set(KW_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
 set(KW_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data")
 
-add_subdirectory(src)
-add_subdirectory(bench)
-
 enable_testing()
-add_subdirectory(tests)
+add_subdirectory(src)
+add_subdirectory(fuzz)
+if(NOT KW_FUZZ)
+  add_subdirectory(bench)
+  add_subdirectory(tests)
+endif()
