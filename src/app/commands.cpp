@@ -13,6 +13,7 @@ void add_commands(CLI::App& app) {
   add_compare_command(app);
   add_convert_command(app);
   add_play_command(app);
+  add_soak_command(app);
 }
 
 }  // namespace kw::app

@@ -17,5 +17,6 @@ void add_optimize_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_play_command(CLI::App& app);
+void add_soak_command(CLI::App& app);
 
 }  // namespace kw::app

@@ -13,15 +13,16 @@
 #include "app/walk_setup.h"
 #include "character/character.h"
 #include "character/mjcf.h"
-#include "sim/mujoco_model.h"
 #include "core/error.h"
 #include "input/recording.h"
 #include "kinematics/forward_kinematics.h"
 #include "live/file_source.h"
+#include "live/live_source.h"
 #include "live/play_session.h"
 #include "live/viewer_stream.h"
 #include "motion/retarget.h"
 #include "net/web_server.h"
+#include "sim/mujoco_model.h"
 
 namespace kw::app {
 namespace {
@@ -79,13 +80,13 @@ void run_play(const PlayArgs& a) {
     server = WebServer::start(config);
     std::fprintf(stderr, "[kw] serving %s\n", server->url().c_str());
   }
+  std::unique_ptr<LiveSource> live_source;
+  if (live) live_source = std::make_unique<LiveSource>(*server);
   ViewerStream viewer(skeleton, live ? "ws" : file->performance().format + ":" + a.input);
 
   const double seconds = a.seconds > 0.0 ? a.seconds : live ? 1e9 : file->duration_s();
   const long ticks = static_cast<long>(std::lround(seconds * kPoseRateHz));
   std::vector<PersonFrame> recorded;
-  FrameSanitizer live_cleaner;
-  std::vector<SanitizedFrame> cleaned;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto start = Clock::now();
@@ -101,14 +102,7 @@ void run_play(const PlayArgs& a) {
     }
     const PersonFrame* input = nullptr;
     if (live) {
-      ReceivedPose received;
-      cleaned.clear();
-      if (server->take_pose(&received)) live_cleaner.push(received.frame, cleaned);
-      for (auto it = cleaned.rbegin(); it != cleaned.rend(); ++it)
-        if (!it->missing) {
-          input = &it->frame;
-          break;
-        }
+      input = live_source->next();
     } else {
       input = file->next();
       if (file->ended()) break;

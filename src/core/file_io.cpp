@@ -29,6 +29,15 @@ std::string read_text_file(const std::string& path, size_t max_bytes) {
   return data;
 }
 
+void create_parent_folder(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec)
+    throw InputError(path, 0, "cannot create the folder " + parent.string() + ": " + ec.message());
+}
+
 void write_file_atomic(const std::string& path, const std::string& contents) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   FILE* f = std::fopen(tmp.c_str(), "wb");
@@ -36,8 +45,8 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   const bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() &&
                   std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
   const int err = errno;
-  std::fclose(f);
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
     throw InputError(path, 0, std::string("write failed: ") + std::strerror(ok ? errno : err));
   }

@@ -101,7 +101,7 @@ void PlaySession::tick(const PersonFrame* input) {
   theta_ = theta_source_.at(p_);
   const double before_step_ms = ms_since(t0);
   const WalkerFrame f = walker_.step(theta_);
-  if (input) stats_.latency_ms.push_back(before_step_ms + f.control_ms);
+  if (input) stats_.add_latency(before_step_ms + f.control_ms);
 
   if (person_ && weight_ >= 1.0) {
     const Simulation& sim = walker_.simulation();

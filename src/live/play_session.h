@@ -35,7 +35,19 @@ struct PlayStats {
   double pelvis_offset_error_m_sum = 0.0;
   long compared_frames = 0;
   ModulationParams p_sum, p_abs_max;  // P_cur (clamped to the grid) over the frames
-  std::vector<double> latency_ms;     // input frame -> target pose, per input frame
+  // input frame -> target pose, ms, per input frame: the last kMaxLatencySamples of them (a
+  // window, so that hours of play keep a constant memory; issue 8's soak)
+  static constexpr size_t kMaxLatencySamples = 1 << 16;
+  std::vector<double> latency_ms;
+  size_t latency_next = 0;  // where the next sample goes once the window is full
+  void add_latency(double ms) {
+    if (latency_ms.size() < kMaxLatencySamples) {
+      latency_ms.push_back(ms);
+    } else {
+      latency_ms[latency_next] = ms;
+      latency_next = (latency_next + 1) % kMaxLatencySamples;
+    }
+  }
 
   double upper_body_error_deg() const {
     return compared_frames ? upper_body_error_deg_sum / compared_frames : 0.0;

@@ -315,8 +315,7 @@ nlohmann::json read_grid_checkpoint(const std::string& path) {
 }
 
 void write_grid_checkpoint(const std::string& path, const nlohmann::json& checkpoint) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  create_parent_folder(path);
   write_file_atomic(path, checkpoint.dump() + "\n");
 }
 

@@ -225,8 +225,7 @@ ParamTable read_param_table(const std::string& path) {
 }
 
 void write_param_table(const std::string& path, const ParamTable& table) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  create_parent_folder(path);
   write_file_atomic(path, to_json(table).dump(1) + "\n");
 }
 

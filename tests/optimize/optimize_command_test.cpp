@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -161,6 +162,66 @@ TEST(OptimizeCommand, ResumeAfterKillNineReproducesTheTable) {
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   // nothing checkpointed is redone: it starts right after the saved generation
   EXPECT_THAT(resumed.output, HasSubstr("(" + std::to_string(saved) + " generations"));
+  EXPECT_EQ(comparable_table(dir / "table.json"), comparable_table(ref / "table.json"));
+}
+
+// the generations saved in `checkpoint` (0 if it does not exist or cannot be read yet)
+long saved_generations(const fs::path& checkpoint) {
+  try {
+    if (fs::exists(checkpoint))
+      return read_grid_checkpoint(checkpoint.string())["progress"]["generations"];
+  } catch (const std::exception&) {
+  }
+  return 0;
+}
+
+// kill -9 at several random points of one run (after a random generation, then a random delay,
+// so some kills land mid-generation or mid-write), each time resumed: still the uninterrupted
+// table. The random points are printed; KW_FAULT_SEED repeats them.
+TEST(OptimizeCommand, ResumeAfterKillNineAtRandomPointsReproducesTheTable) {
+  const fs::path ref = test_dir("uninterrupted_random"), dir = test_dir("killed_random");
+  const CommandRun whole = run(optimize_args(ref, 2));
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  const char* env_seed = std::getenv("KW_FAULT_SEED");
+  const unsigned seed = env_seed ? std::stoul(env_seed) : std::random_device{}();
+  std::mt19937 random(seed);
+  SCOPED_TRACE("KW_FAULT_SEED=" + std::to_string(seed));
+  const fs::path checkpoint = dir / "table.json.checkpoint";
+  int kills = 0;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const long saved = saved_generations(checkpoint);
+    if (saved >= 8) break;
+    // kill after one to three more generations, then 0–300 ms into the next
+    const long target = saved + std::uniform_int_distribution<long>(1, 3)(random);
+    const int delay_ms = std::uniform_int_distribution<int>(0, 300)(random);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const std::string cmd = "exec " + optimize_args(dir, 2) +
+                              (saved > 0 || attempt > 0 ? " --resume" : "") + " >/dev/null 2>&1";
+      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline && saved_generations(checkpoint) < target &&
+           !fs::exists(dir / "table.json"))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    std::printf("kill %d: after generation %ld + %d ms (%s)\n", attempt + 1, target, delay_ms,
+                WIFSIGNALED(status) ? "killed" : "had finished");
+    if (!WIFSIGNALED(status)) break;
+    ++kills;
+    // whatever the kill interrupted, the checkpoint on disk is whole and never goes back
+    EXPECT_GE(saved_generations(checkpoint), saved);
+  }
+  EXPECT_GE(kills, 2);
+  if (!fs::exists(dir / "table.json")) {
+    const CommandRun resumed = run(optimize_args(dir, 2) + " --resume");
+    ASSERT_EQ(resumed.status, 0) << resumed.output;
+  }
   EXPECT_EQ(comparable_table(dir / "table.json"), comparable_table(ref / "table.json"));
 }
 

@@ -1,4 +1,4 @@
-#include "net/ws_test_client.h"
+#include "net/raw_ws_client.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -10,7 +10,7 @@
 #include <chrono>
 #include <cstring>
 
-namespace kw::test {
+namespace kw {
 
 namespace {
 
@@ -92,16 +92,16 @@ HttpResponse http_request(int port, const std::string& target, const std::string
   return response;
 }
 
-WsTestClient::~WsTestClient() {
+RawWsClient::~RawWsClient() {
   drop();
 }
 
-bool WsTestClient::open(int port) {
+bool RawWsClient::open(int port) {
   fd_ = connect_loopback(port);
   return fd_ >= 0;
 }
 
-bool WsTestClient::connect(int port, const std::string& path, const std::string& extra_headers) {
+bool RawWsClient::connect(int port, const std::string& path, const std::string& extra_headers) {
   fd_ = connect_loopback(port);
   if (fd_ < 0) return false;
   const std::string request = "GET " + path +
@@ -124,11 +124,11 @@ bool WsTestClient::connect(int port, const std::string& path, const std::string&
   return handshake_status_ == 101;
 }
 
-bool WsTestClient::send_raw(std::string_view bytes) {
+bool RawWsClient::send_raw(std::string_view bytes) {
   return fd_ >= 0 && write_all(fd_, bytes);
 }
 
-bool WsTestClient::send_frame_header(int opcode, std::size_t payload_size, bool fin) {
+bool RawWsClient::send_frame_header(int opcode, std::size_t payload_size, bool fin) {
   std::string header;
   header.push_back(static_cast<char>((fin ? 0x80 : 0x00) | (opcode & 0x0f)));
   if (payload_size < 126) {
@@ -147,7 +147,7 @@ bool WsTestClient::send_frame_header(int opcode, std::size_t payload_size, bool 
   return send_raw(header);
 }
 
-bool WsTestClient::send_frame(int opcode, std::string_view payload, bool fin) {
+bool RawWsClient::send_frame(int opcode, std::string_view payload, bool fin) {
   if (!send_frame_header(opcode, payload.size(), fin)) return false;
   static constexpr char kMask[4] = {0x11, 0x22, 0x33, 0x44};
   std::string masked(payload);
@@ -155,14 +155,14 @@ bool WsTestClient::send_frame(int opcode, std::string_view payload, bool fin) {
   return send_raw(masked);
 }
 
-bool WsTestClient::read_more(double timeout_s) {
+bool RawWsClient::read_more(double timeout_s) {
   bool eof = false;
   const bool got = read_some(fd_, &buffer_, timeout_s, &eof);
   if (eof) closed_ = true;
   return got;
 }
 
-std::optional<WsTestClient::Message> WsTestClient::receive(double timeout_s) {
+std::optional<RawWsClient::Message> RawWsClient::receive(double timeout_s) {
   if (fd_ < 0) return std::nullopt;
   const auto start = std::chrono::steady_clock::now();
   for (;;) {
@@ -196,7 +196,7 @@ std::optional<WsTestClient::Message> WsTestClient::receive(double timeout_s) {
   }
 }
 
-std::optional<std::string> WsTestClient::receive_text_where(
+std::optional<std::string> RawWsClient::receive_text_where(
     const std::function<bool(const std::string&)>& accept, double timeout_s) {
   const auto start = std::chrono::steady_clock::now();
   for (;;) {
@@ -208,9 +208,9 @@ std::optional<std::string> WsTestClient::receive_text_where(
   }
 }
 
-void WsTestClient::drop() {
+void RawWsClient::drop() {
   if (fd_ >= 0) close(fd_);
   fd_ = -1;
 }
 
-}  // namespace kw::test
+}  // namespace kw
