@@ -156,6 +156,9 @@ Performance parse_blazepose_jsonl(std::string_view text, const std::string& sour
       object = nlohmann::json::parse(line);
     } catch (const nlohmann::json::parse_error& e) {
       parse.fail("invalid JSON at column " + std::to_string(e.byte));
+    } catch (const nlohmann::json::exception&) {
+      // out_of_range: a number too large for a double (e.g. 1e99999)
+      parse.fail("invalid JSON: a number out of range");
     }
     if (!object.is_object()) parse.fail("expected a JSON object {\"t\": ..., \"landmarks\": ...}");
     const auto t = object.find("t");

@@ -85,6 +85,12 @@ nlohmann::json parse(const std::string& text, const std::string& source) {
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(source, 0,
                      "not valid JSON (truncated or corrupted?) at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception& e) {
+    // a number too large for a double (e.g. 1e99999) is out_of_range, not a parse_error
+    std::string what = e.what();
+    const size_t close = what.find("] ");
+    throw InputError(source, 0,
+                     "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2)));
   }
 }
 
