@@ -143,31 +143,41 @@ class SoakClient {
         if (stop_) return;
         actions.swap(queue_);
       }
-      for (const Action& a : actions) act(a, client);
-      // the server's state stream: read and drop what is there
-      while (client->receive(0.0)) {
+      for (const Action& a : actions) {
+        if (!act(a, *client)) {
+          ++send_failures_;
+          reconnect(client);
+        }
       }
-      if (client->closed_by_server()) {
-        client = std::make_unique<RawWsClient>();
-        client->connect(port_);
-        ++reconnects_;
+      // the server's state stream: read and drop what is there; a close frame or the end of
+      // the connection (after an oversized message) means connecting again
+      bool closed = client->closed_by_server();
+      while (!closed) {
+        const auto m = client->receive(0.0);
+        if (!m) break;
+        closed = m->opcode == 8;
       }
+      if (closed || client->closed_by_server()) reconnect(client);
     }
   }
 
-  void act(const Action& a, std::unique_ptr<RawWsClient>& client) {
+  void reconnect(std::unique_ptr<RawWsClient>& client) {
+    client = std::make_unique<RawWsClient>();
+    client->connect(port_);
+    ++reconnects_;
+  }
+
+  // false when the connection failed
+  bool act(const Action& a, RawWsClient& client) {
     switch (a.kind) {
       case Kind::kText:
-        if (!client->send_text(a.payload)) ++send_failures_;
-        break;
+        return client.send_text(a.payload);
       case Kind::kBinary:
-        if (!client->send_frame(2, a.payload)) ++send_failures_;
-        break;
+        return client.send_frame(2, a.payload);
       case Kind::kOversized:
-        // announced over the limit: the server refuses it and closes the connection
-        client->send_frame_header(1, std::size_t{1} << 20);
-        client->send_raw(std::string(4096, 'x'));
-        break;
+        // over the size limit: the server refuses it and closes the connection
+        client.send_text(std::string(200 * 1024, ' '));
+        return true;
       case Kind::kHalfFrameThenVanish: {
         RawWsClient other;
         if (other.connect(port_)) {
@@ -175,7 +185,7 @@ class SoakClient {
           other.send_raw(a.payload.substr(0, 100));
         }
         other.drop();
-        break;
+        return true;
       }
       case Kind::kFloodThenVanish: {
         RawWsClient other;
@@ -185,9 +195,10 @@ class SoakClient {
           other.send_raw(a.payload.substr(0, a.payload.size() / 2));
         }
         other.drop();
-        break;
+        return true;
       }
     }
+    return true;
   }
 
   int port_;

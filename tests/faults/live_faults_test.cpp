@@ -130,12 +130,14 @@ TEST(LiveFaults, HostileClientsWhileTheLoopKeepsItsPace) {
   PerformerClient performer(port);
   std::atomic<bool> stop{false};
   std::vector<std::thread> hostile;
-  // a flood, over and over
+  // a flood, over and over (of refused messages: a second client sending valid poses would
+  // compete with the performer in the mailbox, the newest pose winning, docs/protocol.md)
   hostile.emplace_back([&] {
+    const std::string refused = R"({"type":"pose","version":2,"time":1})";
     while (!stop) {
       RawWsClient c;
       if (!c.connect(port)) continue;
-      for (int i = 0; i < 500 && !stop; ++i) c.send_text(pose_message(world().wave[0], 1.0));
+      for (int i = 0; i < 500 && !stop; ++i) c.send_text(refused);
     }
   });
   // oversized, binary and garbage messages, and a client vanishing mid-message
@@ -149,10 +151,7 @@ TEST(LiveFaults, HostileClientsWhileTheLoopKeepsItsPace) {
       c.send_raw(std::string(100, 'a'));
       c.drop();
       RawWsClient big;
-      if (big.connect(port)) {
-        big.send_frame_header(1, std::size_t{1} << 20);  // oversized: refused, closed
-        big.send_raw(std::string(2048, 'x'));
-      }
+      if (big.connect(port)) big.send_text(std::string(200 * 1024, ' '));  // oversized: closed
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   });
@@ -201,8 +200,8 @@ TEST(LiveFaults, StallForSecondsThenBurst) {
     // 1 s of poses, 2.5 s of nothing, then the 75 held-back frames at once, then 1.5 s more
     PerformerClient performer(server->port(), 1.0, 3.5);
     r = run_loop(*server, session, live, 150, [&](long k) {
-      if (k == 40) reused_before_stall = session.stats().input_frames_reused;
-      if (k == 100) {
+      if (k == 35) reused_before_stall = session.stats().input_frames_reused;
+      if (k == 100) {  // 65 ticks inside the stall
         reused_after_stall = session.stats().input_frames_reused;
         input_after_stall = session.stats().input_frames;
       }
@@ -211,7 +210,7 @@ TEST(LiveFaults, StallForSecondsThenBurst) {
   EXPECT_EQ(session.stats().frames, 150);
   EXPECT_LE(r.late_ticks, 3);
   // the stall: previous poses reused for most of its 75 frames
-  EXPECT_GT(reused_after_stall - reused_before_stall, 60);
+  EXPECT_GT(reused_after_stall - reused_before_stall, 55);
   // after the burst, poses arrive again
   EXPECT_GT(session.stats().input_frames - input_after_stall, 30);
   // the burst was coalesced in the mailbox or rate-limited, not queued up behind the loop
