@@ -10,8 +10,8 @@ add_test(NAME cli.bad_bvh_is_an_error COMMAND kinectwalker reference ${PROJECT_S
 set_tests_properties(cli.bad_bvh_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.bad_option_is_an_error COMMAND kinectwalker walk --P 1,x,3)
 set_tests_properties(cli.bad_option_is_an_error PROPERTIES WILL_FAIL TRUE)
-# the soak for 15 s (./kw soak --minutes 60 is the real one, docs/reliability.md): bad input of
-# every kind handled, the pace kept, the server up at the end
-add_test(NAME cli.soak_short COMMAND kinectwalker soak --minutes 0.25 --json)
+# the soak's 15 s of input, unpaced (./kw soak --minutes 60 is the real one and the pace is
+# tests/faults' business, docs/reliability.md): bad input of every kind handled, the server up
+add_test(NAME cli.soak_short COMMAND kinectwalker soak --minutes 0.25 --fast --json)
 set_tests_properties(cli.soak_short PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
-  "\"frames\":450.*\"kept_pace\":true.*\"ok\":true.*\"server_up\":true")
+  "\"frames\":450.*\"ok\":true.*\"server_up\":true")
