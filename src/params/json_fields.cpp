@@ -89,8 +89,9 @@ nlohmann::json parse(const std::string& text, const std::string& source) {
     // a number too large for a double (e.g. 1e99999) is out_of_range, not a parse_error
     std::string what = e.what();
     const size_t close = what.find("] ");
-    throw InputError(source, 0,
-                     "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2)));
+    throw InputError(
+        source, 0,
+        "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2)));
   }
 }
 
