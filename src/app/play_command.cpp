@@ -20,6 +20,7 @@
 #include "input/recording.h"
 #include "kinematics/forward_kinematics.h"
 #include "live/file_source.h"
+#include "live/live_source.h"
 #include "live/play_session.h"
 #include "live/viewer_stream.h"
 #include "motion/retarget.h"
@@ -156,14 +157,14 @@ void run_play(const PlayArgs& a) {
     // the games' names land with the games (issue 7); "none" ends one
     viewer.set_choices(std::move(names), {"none"});
   }
+  std::unique_ptr<LiveSource> live_source;
+  if (server) live_source = std::make_unique<LiveSource>(*server);  // the viewer may switch to live
 
   // 0 ticks: no limit (a file ends by itself unless it loops)
   const double seconds = a.seconds > 0.0 ? a.seconds : live ? 0.0 : file->duration_s();
   const long ticks = static_cast<long>(std::lround(seconds * kPoseRateHz));
   const auto period = std::chrono::microseconds(static_cast<long>(1e6 / kPoseRateHz));
   std::vector<PersonFrame> recorded;
-  FrameSanitizer live_cleaner;
-  std::vector<SanitizedFrame> cleaned;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto start = Clock::now();
@@ -227,14 +228,7 @@ void run_play(const PlayArgs& a) {
     }
     input = nullptr;
     if (live) {
-      ReceivedPose received;
-      cleaned.clear();
-      if (server->take_pose(&received)) live_cleaner.push(received.frame, cleaned);
-      for (auto it = cleaned.rbegin(); it != cleaned.rend(); ++it)
-        if (!it->missing) {
-          input = &it->frame;
-          break;
-        }
+      input = live_source->next();
     } else {
       input = file->next();
       if (file->ended()) break;

@@ -33,3 +33,8 @@ add_test(NAME cli.render_performance
          COMMAND kinectwalker render --performance wave --from 0 --to 0.3 --no-video --frames 2
                  --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/performance.png)
 set_tests_properties(cli.render_performance PROPERTIES PASS_REGULAR_EXPRESSION "wave, 0.00..0.30 s: 10 frames")
+# the soak's 15 s of input, unpaced (./kw soak --minutes 60 is the real one and the pace is
+# tests/faults' business, docs/reliability.md): bad input of every kind handled, the server up
+add_test(NAME cli.soak_short COMMAND kinectwalker soak --minutes 0.25 --fast --json)
+set_tests_properties(cli.soak_short PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+  "\"frames\":450.*\"ok\":true.*\"server_up\":true")
