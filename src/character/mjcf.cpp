@@ -114,6 +114,8 @@ void body_xml(const Skeleton& sk, const std::vector<std::vector<int>>& children,
   out << pad << "<body name=\"" << body.name << "\" pos=\"" << vec(body.offset) << "\">\n";
   out << pad << "  " << joint_xml(body, o) << "\n";
   out << pad << "  " << geom_xml(body, o) << "\n";
+  for (const auto& [name, xml] : o.body_attachments_xml)
+    if (name == body.name) out << xml << "\n";
   for (int c : children[b]) body_xml(sk, children, c, o, depth + 1, out);
   out << pad << "</body>\n";
 }
@@ -129,6 +131,10 @@ std::string mjcf_geom_name(const Body& body) {
 
 std::string make_mjcf(const Skeleton& sk, const MjcfOptions& o) {
   validate(sk);
+  for (const auto& attachment : o.body_attachments_xml)
+    if (sk.find(attachment.first) < 0)
+      throw std::invalid_argument("make_mjcf: attachment to unknown body '" + attachment.first +
+                                  "'");
   std::vector<std::vector<int>> children(sk.size());
   for (int b = 1; b < sk.size(); ++b) children[sk[b].parent].push_back(b);
 

@@ -13,6 +13,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "character/skeleton.h"
 
@@ -77,6 +79,11 @@ struct MjcfOptions {
 
   // MJCF appended inside <worldbody> after the character and the floor (game objects)
   std::string extra_bodies_xml;
+  // MJCF appended inside a skeleton body, after its joint and geom: (body name, xml) pairs, e.g.
+  // a game's stick or gun as a jointless child body of a forearm, welded to it so that its mass
+  // and inertia are part of the character's dynamics. Names that are not the skeleton's are
+  // refused by make_mjcf
+  std::vector<std::pair<std::string, std::string>> body_attachments_xml;
   std::string model_name = "kinectwalker";
 };
 

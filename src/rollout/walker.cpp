@@ -113,6 +113,7 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
     out.torque_limit_hits += step.torque_limit_hits;
     out.peak_torque = std::max(out.peak_torque, dynamics_.torques().cwiseAbs().maxCoeff());
     out.newton_iterations = std::max(out.newton_iterations, step.newton_iterations);
+    if (step_observer_) step_observer_(sim_);
   }
   ++frame_;
   const FallCheck fall = check_fall(sim_, options_.fall);

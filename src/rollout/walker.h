@@ -48,6 +48,12 @@ class Walker {
   // `seconds` from now, on top of any scheduled push.
   void push_once(const Vec3& force, double seconds);
 
+  // Runs after every physics step (900 Hz) with the simulation, e.g. for a game to see every
+  // contact of its objects, however brief; reads only. Empty for none.
+  void set_step_observer(std::function<void(const Simulation&)> observer) {
+    step_observer_ = std::move(observer);
+  }
+
   const Simulation& simulation() const { return sim_; }
   Simulation& simulation() { return sim_; }
   const WalkingController& controller() const { return controller_; }
@@ -68,6 +74,7 @@ class Walker {
   Vec3 root_prev_ = Vec3::Zero();
   Vec3 push_force_ = Vec3::Zero();
   double push_until_s_ = -1.0;
+  std::function<void(const Simulation&)> step_observer_;
 };
 
 }  // namespace kw

@@ -75,8 +75,15 @@ FallCheck check_fall(const Simulation& sim, const FallOptions& o) {
         return fall(FallReason::kMujocoWarning, "MuJoCo warning: %s (%d times, last info %d)",
                     warning_name(w), d->warning[w].number, d->warning[w].lastinfo);
 
-  for (int i = 0; i < m->nv; ++i)
-    if (std::abs(d->qvel[i]) > o.max_speed)
+  // the character's DoFs only: a game's small stone may spin far faster than any joint
+  const int root = sim.body_map().dof_adr[0];
+  const auto too_fast = [&](int i) { return std::abs(d->qvel[i]) > o.max_speed; };
+  for (int i = root; i < root + 6; ++i)
+    if (too_fast(i))
+      return fall(FallReason::kExcessiveSpeed, "qvel[%d] = %g, above %g", i, d->qvel[i],
+                  o.max_speed);
+  for (int i : sim.internal_dofs())
+    if (too_fast(i))
       return fall(FallReason::kExcessiveSpeed, "qvel[%d] = %g, above %g", i, d->qvel[i],
                   o.max_speed);
 

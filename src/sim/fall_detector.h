@@ -6,7 +6,7 @@
 //   2. a MuJoCo warning raised since the last reset (bad qpos/qvel/qacc, which MuJoCo answers by
 //      resetting the state, a full contact or constraint list, a singular inertia; not a viewer's
 //      full scene);
-//   3. a joint speed or root speed above FallOptions::max_speed;
+//   3. a joint speed or root speed of the character above FallOptions::max_speed;
 //   4. the pelvis below a fraction of its standing height;
 //   5. a character geom other than the feet touching the floor.
 #pragma once

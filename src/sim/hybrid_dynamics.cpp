@@ -30,13 +30,29 @@ HybridDynamics::HybridDynamics(const Simulation& sim, const HybridDynamicsOption
 
   // prescribed: the character's internal DoFs; dynamic: everything else (root, game objects)
   prescribed_dofs_ = sim.internal_dofs();
-  dynamic_index_.assign(m->nv, 0);
-  for (int i : prescribed_dofs_) dynamic_index_[i] = -1;
+  std::vector<bool> prescribed(m->nv, false);
+  for (int i : prescribed_dofs_) prescribed[i] = true;
   for (int i = 0; i < m->nv; ++i)
-    if (dynamic_index_[i] >= 0) {
-      dynamic_index_[i] = static_cast<int>(dynamic_dofs_.size());
-      dynamic_dofs_.push_back(i);
+    if (!prescribed[i]) dynamic_dofs_.push_back(i);
+
+  // kinematic trees by their top body (MuJoCo's body_rootid), the character's first
+  const int character_top = m->body_rootid[map.body[0]];
+  std::vector<int> tree_of_top(m->nbody, -1);
+  tree_of_top[character_top] = 0;
+  tree_dofs_.emplace_back();
+  dof_tree_.resize(m->nv);
+  for (int i = 0; i < m->nv; ++i) {
+    const int top = m->body_rootid[m->dof_bodyid[i]];
+    if (tree_of_top[top] < 0) {
+      tree_of_top[top] = static_cast<int>(tree_dofs_.size());
+      tree_dofs_.emplace_back();
     }
+    dof_tree_[i] = tree_of_top[top];
+    if (!prescribed[i]) tree_dofs_[dof_tree_[i]].push_back(i);
+  }
+  tree_parent_.resize(tree_dofs_.size());
+  active_dofs_.reserve(dynamic_dofs_.size());
+  dynamic_index_.assign(m->nv, -1);
 
   for (int b = 1; b < sk.size(); ++b) {
     const double scale = options.torque_limit_scale.empty() ? 1.0 : options.torque_limit_scale[b];
@@ -60,6 +76,45 @@ HybridDynamics::HybridDynamics(const Simulation& sim, const HybridDynamicsOption
   ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(nd);
 }
 
+int HybridDynamics::tree_root(int tree) {
+  while (tree_parent_[tree] != tree) tree = tree_parent_[tree] = tree_parent_[tree_parent_[tree]];
+  return tree;
+}
+
+void HybridDynamics::find_coupled_dofs(const mjModel* m, const mjData* d) {
+  // join the trees that share a constraint row (a contact between two of them)
+  for (size_t t = 0; t < tree_parent_.size(); ++t) tree_parent_[t] = static_cast<int>(t);
+  if (tree_parent_.size() > 1)
+    for (int k = 0; k < d->nefc; ++k) {
+      int first = -1;
+      const auto join = [&](int dof) {
+        const int t = tree_root(dof_tree_[dof]);
+        if (first < 0)
+          first = t;
+        else if (t != first)
+          tree_parent_[t] = first;
+      };
+      if (sparse_jacobian_) {
+        const int adr = d->efc_J_rowadr[k];
+        for (int e = 0; e < d->efc_J_rownnz[k]; ++e) join(d->efc_J_colind[adr + e]);
+      } else {
+        const double* J = d->efc_J + static_cast<std::ptrdiff_t>(k) * m->nv;
+        for (int i = 0; i < m->nv; ++i)
+          if (J[i] != 0.0) join(i);
+      }
+    }
+  // the character's tree and all joined to it, the root's DoFs first
+  for (int i : active_dofs_) dynamic_index_[i] = -1;
+  active_dofs_.clear();
+  const int character = tree_root(0);
+  for (size_t t = 0; t < tree_dofs_.size(); ++t)
+    if (tree_root(static_cast<int>(t)) == character)
+      for (int i : tree_dofs_[t]) {
+        dynamic_index_[i] = static_cast<int>(active_dofs_.size());
+        active_dofs_.push_back(i);
+      }
+}
+
 void HybridDynamics::accumulate_perturbations(const mjModel* m, mjData* d) {
   ext_.setZero();
   // xfrc_applied acts at each body's centre of mass, as in MuJoCo's forward pass
@@ -73,7 +128,7 @@ void HybridDynamics::accumulate_perturbations(const mjModel* m, mjData* d) {
 
 bool HybridDynamics::gather_dynamic_columns(const mjModel* m, const mjData* d, int row,
                                             double* out) const {
-  const int nd = static_cast<int>(dynamic_dofs_.size());
+  const int nd = static_cast<int>(active_dofs_.size());
   std::fill(out, out + nd, 0.0);
   bool any = false;
   if (sparse_jacobian_) {
@@ -87,7 +142,7 @@ bool HybridDynamics::gather_dynamic_columns(const mjModel* m, const mjData* d, i
   } else {
     const double* J = d->efc_J + static_cast<std::ptrdiff_t>(row) * m->nv;
     for (int a = 0; a < nd; ++a) {
-      out[a] = J[dynamic_dofs_[a]];
+      out[a] = J[active_dofs_[a]];
       any |= out[a] != 0.0;
     }
   }
@@ -114,7 +169,7 @@ void HybridDynamics::add_elliptic_cone(const mjModel* m, const mjData* d, const 
   //   Dm [[1, g_tᵀ], [g_t, (mu² − mu N / T) I + mu N / T³ U_t U_tᵀ]],  g_t = −mu U_t / T,
   // and the residual's Jacobian gains J_dᵀ S (that) S J_d
   const int k = con.efc_address, dim = con.dim;
-  const int nd = static_cast<int>(dynamic_dofs_.size());
+  const int nd = static_cast<int>(active_dofs_.size());
   const double mu = con.mu;
   double scale[6], U[6];
   scale[0] = mu;
@@ -151,10 +206,21 @@ void HybridDynamics::add_elliptic_cone(const mjModel* m, const mjData* d, const 
     }
 }
 
+void HybridDynamics::solve_newton_system(int nd) {
+  // the whole buffers when every dynamic DoF is active (always, without game objects)
+  if (nd == H_.rows()) {
+    ldlt_.compute(H_);
+    dq_ = ldlt_.solve(r_);
+  } else {
+    ldlt_.compute(H_.topLeftCorner(nd, nd));
+    dq_.head(nd) = ldlt_.solve(r_.head(nd));
+  }
+}
+
 void HybridDynamics::build_newton_matrix(const mjModel* m, const mjData* d) {
-  const int nd = static_cast<int>(dynamic_dofs_.size());
+  const int nd = static_cast<int>(active_dofs_.size());
   for (int a = 0; a < nd; ++a)
-    for (int c = 0; c < nd; ++c) H_(a, c) = M_(dynamic_dofs_[a], dynamic_dofs_[c]);
+    for (int c = 0; c < nd; ++c) H_(a, c) = M_(active_dofs_[a], active_dofs_[c]);
 
   for (int k = 0; k < d->nefc; ++k) {
     const int state = d->efc_state[k];
@@ -177,11 +243,12 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
   const mjModel* m = sim.model();
   mjData* d = sim.data();
   assert(m->nv == nv_ && qacc_desired.size() == nv_);
-  const int nd = static_cast<int>(dynamic_dofs_.size());
   HybridStepResult result;
 
   // position and velocity stages at the current state (DESIGN §6)
   mj_step1(m, d);
+  find_coupled_dofs(m, d);
+  const int nd = static_cast<int>(active_dofs_.size());
   // the one dense inertia of this step
   mj_fullM(m, M_.data(), d->qM);
   accumulate_perturbations(m, d);
@@ -190,15 +257,14 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
   // M_dd q̈_d = e_d + f_d − c_d − M_dp q̈_p with the last forward pass's contact force f
   for (int i : prescribed_dofs_) d->qacc[i] = qacc_desired[i];
   for (int a = 0; a < nd; ++a) {
-    const int i = dynamic_dofs_[a];
+    const int i = active_dofs_[a];
     double rhs = ext_[i] + d->qfrc_constraint[i] - d->qfrc_bias[i] + d->qfrc_passive[i];
     for (int p : prescribed_dofs_) rhs -= M_(i, p) * d->qacc[p];
     r_[a] = rhs;
-    for (int c = 0; c < nd; ++c) H_(a, c) = M_(i, dynamic_dofs_[c]);
+    for (int c = 0; c < nd; ++c) H_(a, c) = M_(i, active_dofs_[c]);
   }
-  ldlt_.compute(H_);
-  dq_ = ldlt_.solve(r_);
-  for (int a = 0; a < nd; ++a) d->qacc[dynamic_dofs_[a]] = dq_[a];
+  solve_newton_system(nd);
+  for (int a = 0; a < nd; ++a) d->qacc[active_dofs_[a]] = dq_[a];
 
   // Newton on the free accelerations: MuJoCo's inverse dynamics, contacts included, must need no
   // force on the dynamic rows (DESIGN §6)
@@ -208,16 +274,15 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
     mj_inverseSkip(m, d, mjSTAGE_VEL, 1);
     residual = 0.0;
     for (int a = 0; a < nd; ++a) {
-      const int i = dynamic_dofs_[a];
+      const int i = active_dofs_[a];
       r_[a] = d->qfrc_inverse[i] - ext_[i];
       // written so that a NaN residual counts as not converged
       if (!(std::abs(r_[a]) <= residual)) residual = std::abs(r_[a]);
     }
     if (residual < options_.root_tolerance || iteration == options_.max_newton_iterations) break;
     build_newton_matrix(m, d);
-    ldlt_.compute(H_);
-    dq_ = ldlt_.solve(r_);
-    for (int a = 0; a < nd; ++a) d->qacc[dynamic_dofs_[a]] -= dq_[a];
+    solve_newton_system(nd);
+    for (int a = 0; a < nd; ++a) d->qacc[active_dofs_[a]] -= dq_[a];
     result.newton_iterations = iteration + 1;
   }
   result.root_residual = residual;
@@ -245,7 +310,11 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
   }
 
   // the forward solve's answer is the acceleration just solved for: start it there
-  if (options_.warmstart_forward_solver) std::copy(d->qacc, d->qacc + nv_, d->qacc_warmstart);
+  // (objects not coupled to the character keep the forward solve's own warm start)
+  if (options_.warmstart_forward_solver) {
+    for (int i : prescribed_dofs_) d->qacc_warmstart[i] = d->qacc[i];
+    for (int i : active_dofs_) d->qacc_warmstart[i] = d->qacc[i];
+  }
   mj_step2(m, d);
   return result;
 }

@@ -14,6 +14,13 @@
 //      nothing pushes the root. Jacobian H = M_dd + Σ efc_D · J_d J_dᵀ over the constraint rows
 //      in their quadratic (active) state (plus the cone Hessian of elliptic contacts in their
 //      middle zone); q̈_d ← q̈_d − H⁻¹ r_d until max |r_d| < tolerance;
+//      Only the dynamic DoFs coupled to the character take part: the root's, and those of every
+//      free object (its own kinematic tree) joined to the character through a chain of
+//      constraint rows this step (an object touching a hand, or a stone touching that object).
+//      M has no entries between trees, so the character's rows of the inverse dynamics do not
+//      depend on any other object's acceleration, and those objects' motion comes from MuJoCo's
+//      forward solve in step 5 as for any passive body; a parked game pool adds nothing to
+//      the Newton step;
 //   4. τ = r_p, clamped to the torque limits, written to qfrc_applied (dynamic rows zero);
 //   5. mj_step2: MuJoCo's forward solve, which reproduces q̈_p (where no limit bound) because
 //      its soft contact model is the exact inverse of mj_inverse's, then Euler integration.
@@ -68,7 +75,8 @@ struct HybridStepResult {
 
 // The hybrid-dynamics stepper. Holds only preallocated scratch memory and the limits: nothing
 // carries from one step to the next, so one HybridDynamics can step any Simulation of the model it
-// was made for (one thread at a time; give each thread its own). A step allocates no heap memory.
+// was made for (one thread at a time; give each thread its own). A step allocates no heap memory
+// (with game objects: except when the number of objects touching the character changes).
 class HybridDynamics {
  public:
   // Throws std::invalid_argument if the model does not meet the requirements above.
@@ -101,16 +109,29 @@ class HybridDynamics {
   bool gather_dynamic_columns(const mjModel* m, const mjData* d, int row, double* out) const;
   // a constraint row times the current qacc
   double row_times_qacc(const mjModel* m, const mjData* d, int row) const;
+  // the dynamic DoFs of the trees that constraint rows join to the character this step, into
+  // active_dofs_ and dynamic_index_
+  // dq_ = H⁻¹ r over the leading nd rows
+  void solve_newton_system(int nd);
+  void find_coupled_dofs(const mjModel* m, const mjData* d);
+  int tree_root(int tree);
 
   HybridDynamicsOptions options_;
   int nv_;
   std::vector<int> dynamic_dofs_;     // the root's six and any non-character DoF
   std::vector<int> prescribed_dofs_;  // the character's internal DoFs
-  std::vector<int> dynamic_index_;    // per DoF: its index among dynamic_dofs_, -1 if prescribed
+  // kinematic trees (a body below the world and its descendants): 0 is the character's
+  std::vector<int> dof_tree_;                // per DoF: its tree
+  std::vector<std::vector<int>> tree_dofs_;  // per tree: its dynamic DoFs
+  std::vector<int> tree_parent_;             // union-find over trees joined by constraint rows
+  // this step: the dynamic DoFs coupled to the character (the root's first)
+  std::vector<int> active_dofs_;
+  std::vector<int> dynamic_index_;  // per DoF: its index among active_dofs_, -1 otherwise
   std::vector<JointLimit> limits_;
   bool sparse_jacobian_;
 
   // scratch
+  // nd: the number of dynamic DoFs; each step uses the leading blocks for its active DoFs
   RowMatrix M_;          // nv × nv dense inertia (mj_fullM)
   Eigen::MatrixXd H_;    // nd × nd
   Eigen::VectorXd r_;    // nd
