@@ -36,7 +36,15 @@ std::string ViewerStream::scene_message() const {
   return scene_;
 }
 
-void ViewerStream::handle_commands(WebServer& server, PlaySession& session, bool& paused) {
+void ViewerStream::set_game(std::string game, std::vector<std::pair<std::string, double>> score,
+                            std::vector<StateObject> objects) {
+  state_.game = std::move(game);
+  state_.game_score = std::move(score);
+  state_.objects = std::move(objects);
+}
+
+void ViewerStream::handle_commands(WebServer& server, PlaySession& session, bool& paused,
+                                   std::vector<ControlCommand>* for_loop) {
   ControlCommand c;
   while (server.pop_command(&c)) {
     switch (c.kind) {
@@ -61,7 +69,10 @@ void ViewerStream::handle_commands(WebServer& server, PlaySession& session, bool
       }
       case ControlKind::kGame:
       case ControlKind::kRecording:
-        break;  // handled by the loop that owns games and sources
+      case ControlKind::kFire:
+        // handled by the loop that owns games and sources
+        if (for_loop) for_loop->push_back(c);
+        break;
     }
   }
 }

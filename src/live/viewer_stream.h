@@ -4,6 +4,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "live/play_session.h"
 #include "net/state_message.h"
@@ -17,8 +19,13 @@ class ViewerStream {
 
   // {"type":"scene", ...}: bodies in the order of the state's body arrays, with their shapes
   std::string scene_message() const;
-  // applies the queued commands (pause/resume, reset, controller switch, push)
-  void handle_commands(WebServer& server, PlaySession& session, bool& paused);
+  // applies the queued commands (pause/resume, reset, controller switch, push); the ones for the
+  // loop that owns games and sources (game, recording, fire) go to `for_loop` if given
+  void handle_commands(WebServer& server, PlaySession& session, bool& paused,
+                       std::vector<ControlCommand>* for_loop = nullptr);
+  // the game being played (empty: none), its score and objects, for the following states
+  void set_game(std::string game, std::vector<std::pair<std::string, double>> score,
+                std::vector<StateObject> objects);
   // the state after a step; the scene again about once a second for clients that joined late
   void broadcast(WebServer& server, const PlaySession& session, const PersonFrame* input,
                  bool paused);

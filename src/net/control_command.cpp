@@ -12,8 +12,8 @@ using net_detail::fail;
 using nlohmann::json;
 
 constexpr ControlKind kKinds[] = {
-    ControlKind::kPause, ControlKind::kResume, ControlKind::kReset,    ControlKind::kController,
-    ControlKind::kPush,  ControlKind::kGame,   ControlKind::kRecording};
+    ControlKind::kPause, ControlKind::kResume, ControlKind::kReset,     ControlKind::kController,
+    ControlKind::kPush,  ControlKind::kGame,   ControlKind::kRecording, ControlKind::kFire};
 
 // a name the loop looks up in its own list: never a path
 const std::string& safe_name(const json& value, const std::string& where) {
@@ -45,6 +45,8 @@ const char* control_kind_name(ControlKind kind) {
       return "game";
     case ControlKind::kRecording:
       return "recording";
+    case ControlKind::kFire:
+      return "fire";
   }
   return "unknown";
 }
@@ -65,7 +67,8 @@ ControlCommand control_from_json(const json& message) {
       known = true;
     }
   }
-  if (!known) fail("command: expected pause, resume, reset, controller, push, game or recording");
+  if (!known)
+    fail("command: expected pause, resume, reset, controller, push, game, recording or fire");
 
   switch (out.kind) {
     case ControlKind::kPause:
@@ -104,6 +107,14 @@ ControlCommand control_from_json(const json& message) {
       net_detail::check_known_fields(message, {"type", "version", "command", "name"});
       out.name = safe_name(net_detail::required(message, "name"), "name");
       break;
+    case ControlKind::kFire: {
+      net_detail::check_known_fields(message, {"type", "version", "command", "hand"});
+      const std::string& hand =
+          net_detail::string_field(net_detail::required(message, "hand"), "hand", 16);
+      if (hand != "left" && hand != "right") fail("hand: expected left or right");
+      out.fire_left = hand == "left";
+      break;
+    }
   }
   return out;
 }

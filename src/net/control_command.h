@@ -1,6 +1,6 @@
 // Commands from the viewer to the real-time loop (docs/protocol.md, "control"): pause, resume,
-// reset, switch controller, push the character, choose a game, choose a recording. The network
-// thread parses and validates them; the loop receives them from WebServer::pop_command().
+// reset, switch controller, push the character, choose a game, choose a recording, fire a gun. The
+// network thread parses and validates them; the loop receives them from WebServer::pop_command().
 //
 // No file path or shell command is ever taken from a client: game and recording are short names
 // (letters, digits, '_', '-', '.'; not starting with '.') that the loop looks up in its own list.
@@ -19,6 +19,8 @@ enum class ControlKind {
   kPush,        // push the character's pelvis
   kGame,        // start a game by name ("none" ends it)
   kRecording,   // play a recording by name from the loop's list ("live" returns to live input)
+  kFire,        // the boxes game: one hand's gun fires a bullet (a key for players without hand
+                // states)
 };
 
 enum class ControllerChoice { kParameterized, kBaseline };
@@ -38,7 +40,8 @@ struct ControlCommand {
   double push_direction_deg = 0.0;
   double push_force_n = 0.0;
   double push_duration_s = kDefaultPushDuration_s;
-  std::string name;  // kGame, kRecording: the chosen name
+  std::string name;        // kGame, kRecording: the chosen name
+  bool fire_left = false;  // kFire: the left hand's gun (else the right's)
 };
 
 // The command in an already parsed message object whose "type" is "control". Throws InputError

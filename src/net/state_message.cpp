@@ -75,6 +75,25 @@ std::string write_state_message(const StateMessage& state) {
       {"source", state.input.source},     {"frames", state.input.frames},
       {"reused", state.input.reused},     {"rejected", state.input.rejected},
       {"tracking", state.input.tracking}, {"age", rounded(state.input.seconds_since_frame, 1e-3)}};
+  if (!state.game.empty()) {
+    json score = json::object();
+    for (const auto& [name, value] : state.game_score) score[name] = significant(value, 6);
+    message["game"] = {{"name", state.game}, {"score", std::move(score)}};
+  }
+  if (!state.objects.empty()) {
+    json objects = json::array();
+    for (const StateObject& o : state.objects) {
+      const Quat& q = o.orientation;
+      objects.push_back(
+          {{"kind", o.kind},
+           {"pos", vec3(o.position, kPositionStep_m)},
+           {"quat",
+            json::array({rounded(q.w(), kQuaternionStep), rounded(q.x(), kQuaternionStep),
+                         rounded(q.y(), kQuaternionStep), rounded(q.z(), kQuaternionStep)})},
+           {"size", vec3(o.size, kPositionStep_m)}});
+    }
+    message["objects"] = std::move(objects);
+  }
   // replace invalid UTF-8 in the loop's strings rather than throw
   return message.dump(-1, ' ', false, json::error_handler_t::replace);
 }

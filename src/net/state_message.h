@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/conventions.h"
@@ -25,6 +26,16 @@ struct InputHealth {
   std::uint64_t rejected = 0;      // frames or messages refused (malformed, NaN, absurd)
   bool tracking = false;           // a person is tracked now
   double seconds_since_frame = 0;  // age of the newest input frame, s
+};
+
+// A game object for viewers (docs/protocol.md, "objects"): a shape and its pose.
+struct StateObject {
+  std::string kind;  // "stone", "box", "bullet" (spheres and boxes), "stick", "gun" (held)
+  Vec3 position = Vec3::Zero();  // the shape's centre, m, world
+  Quat orientation = Quat::Identity();
+  // MuJoCo geom size, m: stone, bullet: radius (first entry); box, gun: half sizes; stick:
+  // radius and half length of a capsule along its local z
+  Vec3 size = Vec3::Zero();
 };
 
 struct StateMessage {
@@ -46,6 +57,11 @@ struct StateMessage {
   bool paused = false;
   ControllerChoice controller = ControllerChoice::kParameterized;
   InputHealth input;
+  // a game being played: its name and score fields (written only when game is not empty) and its
+  // objects in play and held
+  std::string game;
+  std::vector<std::pair<std::string, double>> game_score;
+  std::vector<StateObject> objects;
 };
 
 // The message's JSON text (one line, no trailing newline).
