@@ -1,5 +1,6 @@
 // ./kw play: a person's poses — a file or live over the WebSocket — drive the biped in real time
-// (DESIGN §9–§10), optionally streamed to the browser viewer.
+// (DESIGN §9–§10), optionally streamed to the browser viewer; with --game, in one of the demo
+// games (DESIGN §11, src/games/game.h), which the viewer can also switch.
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -13,8 +14,8 @@
 #include "app/walk_setup.h"
 #include "character/character.h"
 #include "character/mjcf.h"
-#include "sim/mujoco_model.h"
 #include "core/error.h"
+#include "games/game.h"
 #include "input/recording.h"
 #include "kinematics/forward_kinematics.h"
 #include "live/file_source.h"
@@ -22,6 +23,7 @@
 #include "live/viewer_stream.h"
 #include "motion/retarget.h"
 #include "net/web_server.h"
+#include "sim/mujoco_model.h"
 
 namespace kw::app {
 namespace {
@@ -40,7 +42,38 @@ struct PlayArgs {
   bool json = false;
   std::string serve;
   std::string web_root = std::string(KW_DATA_DIR) + "/../web";
+  std::string game = "none";
+  unsigned seed = 1;
 };
+
+// What --game and the viewer's game command choose: the model (with the game's pools), the live
+// session on it and the game's rules.
+struct PlayWorld {
+  std::unique_ptr<GameModel> game_model;  // null without a game
+  ModelPtr model;
+  std::unique_ptr<PlaySession> session;
+  std::unique_ptr<Game> game;
+};
+
+PlayWorld make_play_world(const Skeleton& skeleton, std::shared_ptr<const ReferenceMotion> walk,
+                          const ThetaSource& theta, const std::string& game, unsigned seed) {
+  PlayWorld w;
+  if (game == "none") {
+    w.model = load_model(make_mjcf(skeleton));
+  } else {
+    GameModelOptions gmo;
+    gmo.seed = seed;
+    w.game_model = std::make_unique<GameModel>(make_game_model(skeleton, parse_game(game), gmo));
+    w.model = load_model(make_mjcf(skeleton, w.game_model->mjcf));
+  }
+  w.session = std::make_unique<PlaySession>(skeleton, w.model.get(), walk, theta);
+  if (w.game_model) {
+    GameOptions go;
+    go.seed = seed;
+    w.game = std::make_unique<Game>(*w.game_model, w.model.get(), go);
+  }
+  return w;
+}
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) {
@@ -58,15 +91,15 @@ void run_play(const PlayArgs& a) {
   const bool live = a.input == "ws";
   if (!a.params.empty() && a.baseline)
     throw InputError("--params", 0, "use --params or --baseline, not both");
+  if (a.game != "none") parse_game(a.game);  // refuse an unknown name before any work
   Skeleton skeleton = make_character();
-  ModelPtr model = load_model(make_mjcf(skeleton));
   auto walk = std::make_shared<const ReferenceMotion>(
       skeleton, load_motion_bvh(skeleton, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
   ThetaSource theta;
   if (!a.params.empty())
     theta =
         ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
-  PlaySession session(skeleton, model.get(), walk, theta);
+  PlayWorld world = make_play_world(skeleton, walk, theta, a.game, a.seed);
 
   std::unique_ptr<FileSource> file;
   if (!live)
@@ -94,7 +127,21 @@ void run_play(const PlayArgs& a) {
     if (!a.fast)
       std::this_thread::sleep_until(
           start + std::chrono::microseconds(static_cast<long>(k * 1e6 / kPoseRateHz)));
-    if (server) viewer.handle_commands(*server, session, paused);
+    if (server) {
+      std::vector<ControlCommand> for_loop;
+      viewer.handle_commands(*server, *world.session, paused, &for_loop);
+      for (const ControlCommand& c : for_loop) {
+        if (c.kind == ControlKind::kFire && world.game)
+          world.game->fire(c.fire_left ? Side::kLeft : Side::kRight);
+        // a game chosen in the viewer: a fresh world with its pools
+        if (c.kind == ControlKind::kGame &&
+            (c.name == "none" || c.name == "stones" || c.name == "boxes")) {
+          world.game.reset();  // the rules and the session first: they refer to the model
+          world.session.reset();
+          world = make_play_world(skeleton, walk, theta, c.name, a.seed);
+        }
+      }
+    }
     if (paused) {
       --k;
       continue;
@@ -114,12 +161,24 @@ void run_play(const PlayArgs& a) {
       if (file->ended()) break;
     }
     if (input && !a.record.empty()) recorded.push_back(*input);
-    session.tick(input);
-    if (server) viewer.broadcast(*server, session, input, paused);
+    if (world.game)
+      world.game->tick(*world.session, input);
+    else
+      world.session->tick(input);
+    if (server) {
+      if (world.game)
+        viewer.set_game(game_name(world.game->kind()),
+                        score_fields(world.game->kind(), world.game->score()),
+                        state_objects(*world.game, world.session->walker().simulation()));
+      else
+        viewer.set_game("", {}, {});
+      viewer.broadcast(*server, *world.session, input, paused);
+    }
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (!a.record.empty()) write_recording(a.record, recorded);
 
+  const PlaySession& session = *world.session;
   const PlayStats& s = session.stats();
   const double n = std::max<long>(1, s.frames);
   nlohmann::json out;
@@ -151,6 +210,12 @@ void run_play(const PlayArgs& a) {
                             {"joints_absurd", f.joints_absurd},
                             {"joints_teleported", f.joints_teleported}};
     out["warnings"] = file->performance().warnings;
+  }
+  if (world.game) {
+    out["game"] = game_name(world.game->kind());
+    for (const auto& [name, value] : score_fields(world.game->kind(), world.game->score()))
+      if (name != "seconds" && name != "falls") out[name] = value;
+    out["seed"] = a.seed;
   }
   out["latency_ms_p50"] = percentile(s.latency_ms, 0.5);
   out["latency_ms_p99"] = percentile(s.latency_ms, 0.99);
@@ -186,6 +251,9 @@ void add_play_command(CLI::App& app) {
       "--serve", a->serve,
       "serve the viewer and the pose WebSocket on HOST:PORT (default 127.0.0.1:8080 for ws)");
   cmd->add_option("--web-root", a->web_root, "the viewer's files");
+  cmd->add_option("--game", a->game,
+                  "play a demo game: stones or boxes (default none; docs: src/games/game.h)");
+  cmd->add_option("--seed", a->seed, "the game's seed: its throws and pool sizes (default 1)");
   cmd->callback([a] { run_play(*a); });
 }
 

@@ -1,12 +1,20 @@
 // kinectwalker render [walk options] [--seconds S] [--frames N] --out FILE.png
 // Simulates like `walk`, then draws the walk offscreen with MuJoCo's renderer: a contact sheet
 // (PNG) and, where ffmpeg is installed, an MP4 beside it (FILE.mp4).
+// kinectwalker render --game stones|boxes [--seconds S] [--seed N] --out FILE.png
+// Plays the game with the scripted player (games/game_player.h) and draws the one frame with the
+// most objects in play near the character.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
+#include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/walk_setup.h"
+#include "character/mjcf.h"
+#include "games/game.h"
+#include "games/game_player.h"
+#include "motion/retarget.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
 
@@ -19,9 +27,60 @@ struct RenderArgs {
   int sheet_frames = 12;  // pictures in the contact sheet
   int width = 480, height = 360;
   bool video = true;
+  std::string game;  // a demo game instead of the walk
+  unsigned seed = 1;
 };
 
+void render_game(const RenderArgs& a) {
+  const Skeleton skeleton = make_character();
+  const GameKind kind = parse_game(a.game);
+  GameModelOptions gmo;
+  gmo.seed = a.seed;
+  const GameModel gm = make_game_model(skeleton, kind, gmo);
+  ModelPtr model = load_model(make_mjcf(skeleton, gm.mjcf));
+  auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
+  PlaySession session(skeleton, model.get(), walk, ThetaSource());
+  GameOptions go;
+  go.seed = a.seed;
+  Game game(gm, model.get(), go);
+  const double seconds = a.walk.seconds > 0 ? a.walk.seconds : 8.0;
+  const std::vector<PersonFrame> frames = game_player_frames(skeleton, kind, seconds);
+  // the frame with the most thrown objects (and bullets) within 2.5 m of the pelvis, the last
+  // such one
+  std::vector<double> best;
+  int best_count = -1;
+  for (const PersonFrame& f : frames) {
+    game.tick(session, &f);
+    const Simulation& sim = session.walker().simulation();
+    int near = 0;
+    for (int i = 0; i < game.pool().size(); ++i)
+      if (game.pool().in_play(i) &&
+          (game.pool().position(sim.data(), i) - sim.root_position()).norm() < 2.5)
+        ++near;
+    if (near >= best_count) {
+      best_count = near;
+      best.assign(sim.data()->qpos, sim.data()->qpos + model->nq);
+    }
+  }
+  RenderOptions ro = default_render_options();
+  ro.width = a.width;
+  ro.height = a.height;
+  ro.distance = 4.5;
+  OffscreenRenderer renderer(model.get(), ro);
+  DataPtr data = make_data(model.get());
+  std::copy(best.begin(), best.end(), data->qpos);
+  mj_forward(model.get(), data.get());
+  const auto parent = std::filesystem::path(a.out).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  write_png(renderer.render(data.get()), a.out);
+  const GameScore& s = game.score();
+  std::printf("%s: %.1f s, %ld thrown, %ld hits, %ld falls, %ld shots; %d objects near: %s\n",
+              a.game.c_str(), s.seconds, s.spawned, s.hits, s.falls, s.shots, best_count,
+              a.out.c_str());
+}
+
 void run_render(const RenderArgs& a) {
+  if (!a.game.empty()) return render_game(a);
   WalkSetup w = make_walk_setup(a.walk);
   RolloutOptions o = w.rollout;
   o.seconds = a.walk.seconds > 0 ? a.walk.seconds : 6.0;
@@ -80,6 +139,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", args->width, "frame width in pixels (default 480)");
   cmd->add_option("--height", args->height, "frame height in pixels (default 360)");
   cmd->add_flag("!--no-video", args->video, "skip the MP4");
+  cmd->add_option("--game", args->game,
+                  "draw a demo game (stones or boxes) played by the scripted player: one PNG");
+  cmd->add_option("--seed", args->seed, "the game's seed (default 1)");
   cmd->callback([args] { run_render(*args); });
 }
 

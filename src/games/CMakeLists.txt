@@ -1,0 +1,1 @@
+kw_add_library(kw_games DEPS kw_live)
