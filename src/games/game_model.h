@@ -63,7 +63,9 @@ struct GameModelOptions {
   double stick_behind_grip = 0.1;
   double gun_length = 0.22;       // m; the barrel, along the forearm from the grip to the muzzle
   double gun_half_width = 0.025;  // m
-  double gun_mass = 1.0;          // kg
+  // kg, a light toy gun: the baseline θ walks 10 s with 0.2 kg in each hand but falls within
+  // 10 s with 0.3 kg or more (measured, tests/games: AParkedPoolDoesNotChangeTheWalk)
+  double gun_mass = 0.2;
   // s; the contact time constant of game objects, stiffer than the character's 0.02 s so that a
   // fast stone or bullet does not sink far into what it hits; solmix weighs it in a pair
   double object_solref_timeconst = 0.005;

@@ -77,7 +77,11 @@ std::string write_state_message(const StateMessage& state) {
       {"tracking", state.input.tracking}, {"age", rounded(state.input.seconds_since_frame, 1e-3)}};
   if (!state.game.empty()) {
     json score = json::object();
-    for (const auto& [name, value] : state.game_score) score[name] = significant(value, 6);
+    // counts as integers, times to 1 ms
+    for (const auto& [name, value] : state.game_score)
+      score[name] = value == std::floor(value) && std::abs(value) < 1e15
+                        ? json(static_cast<long long>(value))
+                        : rounded(value, 1e-3);
     message["game"] = {{"name", state.game}, {"score", std::move(score)}};
   }
   if (!state.objects.empty()) {

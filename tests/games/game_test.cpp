@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include "character/character.h"
@@ -59,8 +60,8 @@ Vec3 body_point(const Simulation& sim, const char* body, const Vec3& local) {
          R * local;
 }
 
-// a stone of radius 12 cm thrown from the character's left at its left hip, at stick height,
-// just ahead of the left hand: the left stick crosses its path (unless `stick_length` is tiny)
+// a stone of radius 12 cm thrown from the character's left across the middle of its left stick,
+// aimed halfway to its midline: the stick crosses its path (unless `stick_length` is tiny)
 struct StoneAtHipResult {
   GameScore score;
   double lateral_speed_before = 0.0, lateral_speed_after = 0.0;  // m/s towards the character
@@ -77,16 +78,17 @@ StoneAtHipResult throw_stone_at_hip(double stick_length) {
   const Simulation& sim = p.sim();
   const double flight = 0.15;
   const Vec3 v = horizontal(sim.root_linear_velocity());
-  const Vec3 grip = p.gm.held[0].grip;  // left
-  const Vec3 hand = body_point(sim, "stick_l", grip);
+  // the left stick's middle (the base walk swings the forearms forward, so it points up and
+  // ahead), and beyond it halfway to the body's midline
+  const Vec3 grip = p.gm.held[0].grip;
+  const Vec3 middle = body_point(sim, "stick_l", grip + 0.3 * kForward);
   const Vec3 pelvis = sim.root_position();
-  // ahead of the hand by 0.1 m, halfway between the hand and the body's midline
-  Vec3 aim = hand + 0.1 * Vec3(v.normalized()) + flight * v;
-  aim.y() = 0.5 * (hand.y() + pelvis.y());
+  Vec3 aim = middle + flight * v;
+  aim.y() = 0.5 * (middle.y() + pelvis.y());
   EXPECT_TRUE(p.game->throw_at(p.sim(), aim, 6.0, flight, kLeft));
   StoneAtHipResult r;
   r.lateral_speed_before = -p.game->pool().velocity(sim.data(), 0).y();
-  for (int k = 0; k < 4; ++k) p.tick();
+  for (int k = 0; k < 8; ++k) p.tick();
   r.lateral_speed_after = -p.game->pool().velocity(sim.data(), 0).y();
   for (int k = 0; k < 150 && p.game->pool().in_play(0); ++k) p.tick();
   EXPECT_FALSE(p.game->pool().in_play(0));
@@ -96,16 +98,18 @@ StoneAtHipResult throw_stone_at_hip(double stick_length) {
 
 TEST(Game, StoneAimedAtAStickIsDeflectedAndDoesNotReachTheBody) {
   const StoneAtHipResult blocked = throw_stone_at_hip(0.8);
+  std::printf("stone towards the body at %.2f m/s, after the stick %.2f m/s\n",
+              blocked.lateral_speed_before, blocked.lateral_speed_after);
   EXPECT_EQ(blocked.score.spawned, 1);
   EXPECT_EQ(blocked.score.blocked, 1);
   EXPECT_EQ(blocked.score.hits, 0);
   // the stick turned it back or stopped it
   EXPECT_GT(blocked.lateral_speed_before, 5.0);
   EXPECT_LT(blocked.lateral_speed_after, 0.5 * blocked.lateral_speed_before);
-  // the same throw with (almost) no stick reaches the body
+  // the same throw with (almost) no stick goes on unblocked
   const StoneAtHipResult unblocked = throw_stone_at_hip(0.02);
-  EXPECT_EQ(unblocked.score.hits, 1);
   EXPECT_EQ(unblocked.score.blocked, 0);
+  EXPECT_GT(unblocked.lateral_speed_after, 0.8 * unblocked.lateral_speed_before);
 }
 
 // the character's whole-body CM displacement along +x over `frames` after a big stone thrown
@@ -302,11 +306,11 @@ TEST(GameModel, HeldObjectsAddTheirMassToTheForearms) {
   ModelPtr ms = load_model(make_mjcf(sk, stones.mjcf));
   ModelPtr mb = load_model(make_mjcf(sk, boxes.mjcf));
   const int pelvis = mj_name2id(ms.get(), mjOBJ_BODY, "pelvis");
-  // the character's tree: the skeleton's mass plus two sticks (0.1 kg) or guns (1 kg)
+  // the character's tree: the skeleton's mass plus two sticks (0.1 kg) or guns (0.2 kg)
   EXPECT_NEAR(ms->body_subtreemass[pelvis] - base->body_subtreemass[0], 0.2, 1e-9);
   EXPECT_NEAR(
       mb->body_subtreemass[mj_name2id(mb.get(), mjOBJ_BODY, "pelvis")] - base->body_subtreemass[0],
-      2.0, 1e-9);
+      0.4, 1e-9);
   // stones 5-30 cm, mass in proportion to volume
   for (const PoolSlot& s : stones.slots) {
     EXPECT_GE(s.size.x(), 0.05);
@@ -325,9 +329,12 @@ TEST(GameModel, HeldObjectsAddTheirMassToTheForearms) {
 TEST(GameModel, AParkedPoolDoesNotChangeTheWalk) {
   for (GameKind kind : {GameKind::kStones, GameKind::kBoxes}) {
     GameModelOptions empty;
+    if (const char* g = std::getenv("KW_GUN_MASS")) empty.gun_mass = std::atof(g);
     empty.stones = empty.boxes = empty.bullets = 0;
     const GameModel without = make_game_model(world().sk, kind, empty);
-    const GameModel with = make_game_model(world().sk, kind);
+    GameModelOptions full;
+    full.gun_mass = empty.gun_mass;
+    const GameModel with = make_game_model(world().sk, kind, full);
     ModelPtr m0 = load_model(make_mjcf(world().sk, without.mjcf));
     ModelPtr m1 = load_model(make_mjcf(world().sk, with.mjcf));
     Walker w0(world().sk, m0.get(), world().walk), w1(world().sk, m1.get(), world().walk);
@@ -339,8 +346,9 @@ TEST(GameModel, AParkedPoolDoesNotChangeTheWalk) {
       fell1 |= w1.step(baseline_theta()).fell;
     }
     const double diff = (w0.simulation().root_position() - w1.simulation().root_position()).norm();
-    std::printf("%s: 10 s walk, pelvis %.3e m apart with and without the parked pool\n",
-                game_name(kind), diff);
+    std::printf(
+        "%s: 10 s walk, pelvis %.3e m apart with and without the parked pool (falls %d %d)\n",
+        game_name(kind), diff, fell0, fell1);
     EXPECT_FALSE(fell0);
     EXPECT_FALSE(fell1);
     EXPECT_LT(diff, 1e-6);

@@ -75,6 +75,15 @@ TEST(ControlCommand, PathsAndBadFieldsAreRefused) {
             std::string::npos);
 }
 
+TEST(ControlCommand, FireNamesAHand) {
+  const ControlCommand left = command_of(R"("command":"fire","hand":"left")");
+  EXPECT_EQ(left.kind, ControlKind::kFire);
+  EXPECT_TRUE(left.fire_left);
+  EXPECT_FALSE(command_of(R"("command":"fire","hand":"right")").fire_left);
+  EXPECT_NE(error_of(R"("command":"fire","hand":"both")").find("hand:"), std::string::npos);
+  EXPECT_NE(error_of(R"("command":"fire")").find("missing field 'hand'"), std::string::npos);
+}
+
 TEST(ControlCommand, NamesRoundTrip) {
   for (ControlKind kind : {ControlKind::kPause, ControlKind::kResume, ControlKind::kReset}) {
     EXPECT_EQ(command_of(std::string(R"("command":")") + control_kind_name(kind) + "\"").kind,

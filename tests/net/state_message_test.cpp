@@ -61,6 +61,27 @@ TEST(StateMessage, StaysSmall) {
   EXPECT_LT(write_state_message(state).size(), 4000u);
 }
 
+TEST(StateMessage, GameObjectsOnlyWhileAGameIsPlayed) {
+  StateMessage state = example_state();
+  EXPECT_FALSE(nlohmann::json::parse(write_state_message(state)).contains("objects"));
+  EXPECT_FALSE(nlohmann::json::parse(write_state_message(state)).contains("game"));
+  state.game = "boxes";
+  state.game_score = {{"spawned", 4}, {"shots", 7}};
+  state.objects = {{"box", Vec3(1.234567, 0, 0.5), Quat::Identity(), Vec3::Constant(0.2)},
+                   {"bullet", Vec3(0, 0, 1), Quat(0, 0, 0, 1), Vec3::Constant(0.04)}};
+  const auto message = nlohmann::json::parse(write_state_message(state));
+  EXPECT_EQ(message["game"]["name"], "boxes");
+  EXPECT_EQ(message["game"]["score"]["shots"], 7);
+  ASSERT_EQ(message["objects"].size(), 2u);
+  EXPECT_EQ(message["objects"][0]["kind"], "box");
+  EXPECT_NEAR(message["objects"][0]["pos"][0].get<double>(), 1.2346, 1e-9);
+  EXPECT_EQ(message["objects"][1]["quat"], nlohmann::json({0.0, 0.0, 0.0, 1.0}));
+  EXPECT_NEAR(message["objects"][1]["size"][0].get<double>(), 0.04, 1e-12);
+  // a full pool in play stays a few kilobytes
+  state.objects.assign(20, state.objects[0]);
+  EXPECT_LT(write_state_message(state).size(), 6000u);
+}
+
 TEST(StateMessage, NonFiniteNumbersBecomeNullNotGarbage) {
   StateMessage state = example_state();
   state.realtime_factor = std::numeric_limits<double>::infinity();
