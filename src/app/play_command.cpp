@@ -214,7 +214,10 @@ void run_play(const PlayArgs& a) {
   if (world.game) {
     out["game"] = game_name(world.game->kind());
     for (const auto& [name, value] : score_fields(world.game->kind(), world.game->score()))
-      if (name != "seconds" && name != "falls") out[name] = value;
+      if (name == "survival_s")
+        out[name] = value;
+      else if (name != "seconds" && name != "falls")
+        out[name] = static_cast<long>(value);  // counts
     out["seed"] = a.seed;
   }
   out["latency_ms_p50"] = percentile(s.latency_ms, 0.5);
