@@ -17,6 +17,7 @@
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "core/error.h"
+#include "games/game.h"
 #include "input/recording.h"
 #include "kinematics/forward_kinematics.h"
 #include "live/file_source.h"
@@ -115,20 +116,49 @@ std::string join_names(const std::vector<std::string>& names) {
 
 }  // namespace
 
+// What --game and the viewer's game command choose: the model (with the game's pools), the live
+// session on it and the game's rules.
+struct PlayWorld {
+  std::unique_ptr<GameModel> game_model;  // null without a game
+  ModelPtr model;
+  std::unique_ptr<PlaySession> session;
+  std::unique_ptr<Game> game;
+};
+
+PlayWorld make_play_world(const Skeleton& skeleton, std::shared_ptr<const ReferenceMotion> walk,
+                          const ThetaSource& theta, const std::string& game, unsigned seed) {
+  PlayWorld w;
+  if (game == "none") {
+    w.model = load_model(make_mjcf(skeleton));
+  } else {
+    GameModelOptions gmo;
+    gmo.seed = seed;
+    w.game_model = std::make_unique<GameModel>(make_game_model(skeleton, parse_game(game), gmo));
+    w.model = load_model(make_mjcf(skeleton, w.game_model->mjcf));
+  }
+  w.session = std::make_unique<PlaySession>(skeleton, w.model.get(), walk, theta);
+  if (w.game_model) {
+    GameOptions go;
+    go.seed = seed;
+    w.game = std::make_unique<Game>(*w.game_model, w.model.get(), go);
+  }
+  return w;
+}
+
 void run_play(const PlayArgs& a) {
   if (a.input.empty()) throw InputError("--input", 0, "give a file, routine:NAME or 'ws'");
   bool live = a.input == "ws";
   if (!a.params.empty() && a.baseline)
     throw InputError("--params", 0, "use --params or --baseline, not both");
   Skeleton skeleton = make_character();
-  ModelPtr model = load_model(make_mjcf(skeleton));
+  if (a.game != "none") parse_game(a.game);  // refuse an unknown name before any work
   auto walk = std::make_shared<const ReferenceMotion>(
       skeleton, load_motion_bvh(skeleton, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
   ThetaSource theta;
   if (!a.params.empty())
     theta =
         ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
-  PlaySession session(skeleton, model.get(), walk, theta);
+  PlayWorld world = make_play_world(skeleton, walk, theta, a.game, a.seed);
 
   const InputFormat format = parse_input_format(a.format, "--format");
   std::unique_ptr<FileSource> file;
@@ -154,8 +184,8 @@ void run_play(const PlayArgs& a) {
     std::vector<std::string> names;
     for (const auto& [name, path] : catalog) names.push_back(name);
     if (server) names.push_back("live");
-    // the games' names land with the games (issue 7); "none" ends one
-    viewer.set_choices(std::move(names), {"none"});
+    // the games; "none" ends one
+    viewer.set_choices(std::move(names), {"none", "stones", "boxes"});
   }
   std::unique_ptr<LiveSource> live_source;
   if (server) live_source = std::make_unique<LiveSource>(*server);  // the viewer may switch to live
@@ -178,7 +208,13 @@ void run_play(const PlayArgs& a) {
   const auto stream = [&] {
     if (!server) return;
     const auto t0 = Clock::now();
-    viewer.broadcast(*server, session, input, paused);
+    if (world.game)
+      viewer.set_game(game_name(world.game->kind()),
+                      score_fields(world.game->kind(), world.game->score()),
+                      state_objects(*world.game, world.session->walker().simulation()));
+    else
+      viewer.set_game("", {}, {});
+    viewer.broadcast(*server, *world.session, input, paused);
     stream_s += std::chrono::duration<double>(Clock::now() - t0).count();
     ++states;
   };
@@ -191,17 +227,25 @@ void run_play(const PlayArgs& a) {
       std::this_thread::sleep_until(next_tick);
     }
     if (server) {
-      const ViewerRequests req = viewer.handle_commands(*server, session, paused);
+      const ViewerRequests req = viewer.handle_commands(*server, *world.session, paused);
+      for (const ControlCommand& c : req.fire)
+        if (world.game) world.game->fire(c.fire_left ? Side::kLeft : Side::kRight);
+      // a game chosen in the viewer: a fresh world with its pools
+      if (req.game == "none" || req.game == "stones" || req.game == "boxes") {
+        world.game.reset();  // the rules and the session first: they refer to the model
+        world.session.reset();
+        world = make_play_world(skeleton, walk, theta, req.game, a.seed);
+      }
       if (req.recording == "live") {
         live = true;
         file.reset();
-        session.recalibrate();
+        world.session->recalibrate();
         viewer.set_source(source_name());
       } else if (auto it = catalog.find(req.recording); it != catalog.end()) {
         try {
           file = open_source(skeleton, it->second, InputFormat::kAuto, a.loop);
           live = false;
-          session.recalibrate();
+          world.session->recalibrate();
           viewer.set_source(source_name());
         } catch (const InputError& e) {
           std::fprintf(stderr, "[kw] recording %s: %s\n", req.recording.c_str(), e.what());
@@ -234,7 +278,10 @@ void run_play(const PlayArgs& a) {
       if (file->ended()) break;
     }
     if (input && !a.record.empty()) recorded.push_back(*input);
-    session.tick(input, stream);
+    if (world.game)
+      world.game->tick(*world.session, input, stream);
+    else
+      world.session->tick(input, stream);
     stream();
     pace.frame(Clock::now());
     ++k;
@@ -242,6 +289,7 @@ void run_play(const PlayArgs& a) {
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (!a.record.empty()) write_recording(a.record, recorded);
 
+  const PlaySession& session = *world.session;
   const PlayStats& s = session.stats();
   const double n = std::max<long>(1, s.frames);
   nlohmann::json out;
@@ -278,6 +326,15 @@ void run_play(const PlayArgs& a) {
   out["latency_ms_p99"] = percentile(s.latency_ms, 0.99);
   out["realtime_factor"] = wall > 0 ? (s.frames / kPoseRateHz) / wall : 0.0;
   out["wall_s"] = wall;
+  if (world.game) {
+    out["game"] = game_name(world.game->kind());
+    for (const auto& [name, value] : score_fields(world.game->kind(), world.game->score()))
+      if (name == "survival_s")
+        out[name] = value;
+      else if (name != "seconds" && name != "falls")
+        out[name] = static_cast<long>(value);  // counts
+    out["seed"] = a.seed;
+  }
   if (!a.record.empty()) out["recorded_frames"] = recorded.size();
   if (server) {
     const NetCounters c = server->counters();
@@ -318,6 +375,9 @@ void add_play_command(CLI::App& app) {
       "--serve", a->serve,
       "serve the viewer and the pose WebSocket on HOST:PORT (default 127.0.0.1:8080 for ws)");
   cmd->add_option("--web-root", a->web_root, "the viewer's files");
+  cmd->add_option("--game", a->game,
+                  "play a demo game: stones or boxes (default none; docs: src/games/game.h)");
+  cmd->add_option("--seed", a->seed, "the game's seed: its throws and pool sizes (default 1)");
   cmd->add_option(
       "--recordings", a->recordings,
       "a folder of performance files the viewer may choose from (besides the routines)");

@@ -22,7 +22,9 @@ struct PlayArgs {
   // a folder whose performance files the viewer's recording chooser offers (besides the
   // routines)
   std::string recordings;
-  bool print_url = false;  // "viewer: URL" on stdout once serving
+  bool print_url = false;     // "viewer: URL" on stdout once serving
+  std::string game = "none";  // a demo game: stones, boxes (src/games/game.h)
+  unsigned seed = 1;          // the game's seed: its throws and pool sizes
 };
 
 // Plays and prints the result (one JSON line; a summary line before it unless args.json).

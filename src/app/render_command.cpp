@@ -4,17 +4,24 @@
 // With --performance NAME it draws one of the project's scripted routines instead (no
 // simulation: the character posed as the performer, seen from the front like a webcam would) —
 // the person in the browser tests' fake webcam video.
+// With --game stones|boxes [--seed N] it plays the game with the scripted player
+// (games/game_player.h) and draws the one frame with the most objects in play near the character.
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
+#include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/walk_setup.h"
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "core/error.h"
+#include "games/game.h"
+#include "games/game_player.h"
+#include "live/play_session.h"
+#include "motion/retarget.h"
 #include "performer/performance_script.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
@@ -30,6 +37,8 @@ struct RenderArgs {
   bool video = true;
   std::string performance;          // a routine (performer/performance_script.h) instead of a walk
   double from_s = 0.0, to_s = 0.0;  // its part to draw; to 0: to its end
+  std::string game;                 // a demo game instead of the walk
+  unsigned seed = 1;
 };
 
 // rgba of the performer's skin and clothes
@@ -100,7 +109,56 @@ void run_render_performance(const RenderArgs& a) {
   }
 }
 
+void render_game(const RenderArgs& a) {
+  const Skeleton skeleton = make_character();
+  const GameKind kind = parse_game(a.game);
+  GameModelOptions gmo;
+  gmo.seed = a.seed;
+  const GameModel gm = make_game_model(skeleton, kind, gmo);
+  ModelPtr model = load_model(make_mjcf(skeleton, gm.mjcf));
+  auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
+  PlaySession session(skeleton, model.get(), walk, ThetaSource());
+  GameOptions go;
+  go.seed = a.seed;
+  Game game(gm, model.get(), go);
+  const double seconds = a.walk.seconds > 0 ? a.walk.seconds : 8.0;
+  const std::vector<PersonFrame> frames = game_player_frames(skeleton, kind, seconds);
+  // the frame with the most thrown objects (and bullets) within 2.5 m of the pelvis, the last
+  // such one
+  std::vector<double> best;
+  int best_count = -1;
+  for (const PersonFrame& f : frames) {
+    game.tick(session, &f);
+    const Simulation& sim = session.walker().simulation();
+    int near = 0;
+    for (int i = 0; i < game.pool().size(); ++i)
+      if (game.pool().in_play(i) &&
+          (game.pool().position(sim.data(), i) - sim.root_position()).norm() < 2.5)
+        ++near;
+    if (near >= best_count) {
+      best_count = near;
+      best.assign(sim.data()->qpos, sim.data()->qpos + model->nq);
+    }
+  }
+  RenderOptions ro = default_render_options();
+  ro.width = a.width;
+  ro.height = a.height;
+  ro.distance = 4.5;
+  OffscreenRenderer renderer(model.get(), ro);
+  DataPtr data = make_data(model.get());
+  std::copy(best.begin(), best.end(), data->qpos);
+  mj_forward(model.get(), data.get());
+  const auto parent = std::filesystem::path(a.out).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  write_png(renderer.render(data.get()), a.out);
+  const GameScore& s = game.score();
+  std::printf("%s: %.1f s, %ld thrown, %ld hits, %ld falls, %ld shots; %d objects near: %s\n",
+              a.game.c_str(), s.seconds, s.spawned, s.hits, s.falls, s.shots, best_count,
+              a.out.c_str());
+}
+
 void run_render(const RenderArgs& a) {
+  if (!a.game.empty()) return render_game(a);
   if (!a.performance.empty()) return run_render_performance(a);
   WalkSetup w = make_walk_setup(a.walk);
   RolloutOptions o = w.rollout;
@@ -169,6 +227,9 @@ void add_render_command(CLI::App& app) {
       }());
   cmd->add_option("--from", args->from_s, "with --performance: start time, s");
   cmd->add_option("--to", args->to_s, "with --performance: end time, s (default: its end)");
+  cmd->add_option("--game", args->game,
+                  "draw a demo game (stones or boxes) played by the scripted player: one PNG");
+  cmd->add_option("--seed", args->seed, "the game's seed (default 1)");
   cmd->callback([args] { run_render(*args); });
 }
 

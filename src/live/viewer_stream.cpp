@@ -53,6 +53,13 @@ void ViewerStream::build_scene() {
   scene_changed_ = true;
 }
 
+void ViewerStream::set_game(std::string game, std::vector<std::pair<std::string, double>> score,
+                            std::vector<StateObject> objects) {
+  state_.game = std::move(game);
+  state_.game_score = std::move(score);
+  state_.objects = std::move(objects);
+}
+
 ViewerRequests ViewerStream::handle_commands(WebServer& server, PlaySession& session,
                                              bool& paused) {
   ViewerRequests requests;
@@ -80,6 +87,9 @@ ViewerRequests ViewerStream::handle_commands(WebServer& server, PlaySession& ses
       }
       case ControlKind::kGame:
         requests.game = c.name;
+        break;
+      case ControlKind::kFire:
+        requests.fire.push_back(c);
         break;
       case ControlKind::kRecording:
         requests.recording = c.name;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "live/play_session.h"
@@ -24,8 +25,9 @@ struct StreamStatus {
 // What a viewer asked for that only the loop can do (it owns the sources and the games); empty
 // strings: nothing asked.
 struct ViewerRequests {
-  std::string recording;  // a name from the scene's "recordings", or "live"
-  std::string game;       // a game's name, or "none"
+  std::string recording;             // a name from the scene's "recordings", or "live"
+  std::string game;                  // a game's name, or "none"
+  std::vector<ControlCommand> fire;  // the fire commands (boxes and guns), in order
 };
 
 class ViewerStream {
@@ -40,6 +42,9 @@ class ViewerStream {
 
   // {"type":"scene", ...}: bodies in the order of the state's body arrays, with their shapes
   const std::string& scene_message() const { return scene_; }
+  // the game being played (empty: none), its score and objects, for the following states
+  void set_game(std::string game, std::vector<std::pair<std::string, double>> score,
+                std::vector<StateObject> objects);
   // applies the queued commands (pause/resume, reset, controller switch, push); returns the
   // requests for the loop (recording, game)
   ViewerRequests handle_commands(WebServer& server, PlaySession& session, bool& paused);

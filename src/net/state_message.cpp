@@ -137,7 +137,48 @@ std::string write_state_message(const StateMessage& state) {
   w.boolean(state.input.tracking);
   w.raw(",\"age\":");
   w.rounded(state.input.seconds_since_frame, 1e-3);
-  w.raw("}}");
+  w.raw("}");
+  if (!state.game.empty()) {
+    // counts as integers, times to 1 ms
+    w.raw(",\"game\":{\"name\":");
+    w.string(state.game);
+    w.raw(",\"score\":{");
+    for (size_t i = 0; i < state.game_score.size(); ++i) {
+      const auto& [name, value] = state.game_score[i];
+      if (i) w.raw(",");
+      w.string(name);
+      w.raw(":");
+      if (value == std::floor(value) && std::abs(value) < 1e15)
+        w.integer(static_cast<long long>(value));
+      else
+        w.rounded(value, 1e-3);
+    }
+    w.raw("}}");
+  }
+  if (!state.objects.empty()) {
+    w.raw(",\"objects\":[");
+    for (size_t i = 0; i < state.objects.size(); ++i) {
+      const StateObject& o = state.objects[i];
+      const Quat& q = o.orientation;
+      w.raw(i ? ",{\"kind\":" : "{\"kind\":");
+      w.string(o.kind);
+      w.raw(",\"pos\":");
+      w.vec3(o.position, kPositionStep_m);
+      w.raw(",\"quat\":[");
+      w.rounded(q.w(), kQuaternionStep);
+      w.raw(",");
+      w.rounded(q.x(), kQuaternionStep);
+      w.raw(",");
+      w.rounded(q.y(), kQuaternionStep);
+      w.raw(",");
+      w.rounded(q.z(), kQuaternionStep);
+      w.raw("],\"size\":");
+      w.vec3(o.size, kPositionStep_m);
+      w.raw("}");
+    }
+    w.raw("]");
+  }
+  w.raw("}");
   return text;
 }
 
