@@ -93,6 +93,11 @@ export class SceneView {
     this.joints.visible = false;
     this.scene.add(this.stick, this.joints);
 
+    // the games' objects (state.objects): stones, boxes, bullets, and the sticks or guns held
+    this.objects = new THREE.Group();
+    this.objectMeshes = [];  // by index in state.objects, rebuilt when kind or size change
+    this.scene.add(this.objects);
+
     this.followed = null;  // the pelvis position of the newest state
     this.lastFrame = performance.now();
     this.resize();
@@ -160,6 +165,37 @@ export class SceneView {
       if (first) this.target.copy(this.followed);
     }
     this.setInput(state.input);
+    this.setObjects(state.objects || []);
+  }
+
+  // one mesh per object: stone and bullet spheres (size[0] the radius), box and gun boxes
+  // (half sizes), stick capsules (radius, half length; MuJoCo capsules lie along their z)
+  setObjects(objects) {
+    const colours = { stone: 0x7d7a74, box: 0xb08850, bullet: 0xd4b21c, gun: 0x303030, stick: 0x6b4a2b };
+    objects.forEach((o, i) => {
+      const key = `${o.kind}:${o.size.join(',')}`;
+      let mesh = this.objectMeshes[i];
+      if (!mesh || mesh.userData.key !== key) {
+        if (mesh) this.objects.remove(mesh);
+        const [a, b, c] = o.size;
+        const material = colour(colours[o.kind] ?? 0x999999);
+        let geometry;
+        if (o.kind === 'box' || o.kind === 'gun') geometry = new THREE.BoxGeometry(2 * a, 2 * b, 2 * c);
+        else if (o.kind === 'stick') geometry = new THREE.CapsuleGeometry(a, 2 * b, 4, 10).rotateX(Math.PI / 2);
+        else geometry = new THREE.SphereGeometry(a, 16, 12);
+        mesh = new THREE.Mesh(geometry, material);
+        mesh.castShadow = true;
+        mesh.userData.key = key;
+        this.objects.add(mesh);
+        this.objectMeshes[i] = mesh;
+      }
+      if (o.pos.includes(null) || o.quat.includes(null)) { mesh.visible = false; return; }
+      mesh.position.set(o.pos[0], o.pos[1], o.pos[2]);
+      mesh.quaternion.set(o.quat[1], o.quat[2], o.quat[3], o.quat[0]);
+      mesh.visible = true;
+    });
+    for (let i = objects.length; i < this.objectMeshes.length; ++i)
+      if (this.objectMeshes[i]) this.objectMeshes[i].visible = false;
   }
 
   setInput(input) {

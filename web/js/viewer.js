@@ -66,6 +66,8 @@ function statusLine(s) {
     s.paused ? 'PAUSED' : s.controller,
     `input ${h.source}: ${h.tracking ? 'tracking' : 'not tracking'}, ${h.frames} frames, ` +
       `${h.reused} reused, ${h.rejected} rejected, age ${f(h.age, 2)} s`,
+    ...(s.game ? [`${s.game.name}: ` +
+      Object.entries(s.game.score).map(([k, v]) => `${k} ${v}`).join(', ')] : []),
   ].join(' · ');
 }
 
@@ -106,3 +108,8 @@ $('push').onclick = () => send('push', {
 });
 $('game').onchange = (e) => send('game', { name: e.target.value });
 $('recording').onchange = (e) => send('recording', { name: e.target.value });
+// boxes and guns: F fires the right gun, D the left (docs/protocol.md, "fire")
+window.addEventListener('keydown', (e) => {
+  if (e.target.tagName === 'INPUT' || e.target.tagName === 'SELECT') return;
+  if (e.key === 'f' || e.key === 'd') send('fire', { hand: e.key === 'f' ? 'right' : 'left' });
+});
