@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "games/game.h"
 #include "games/game_player.h"
+#include "live/file_source.h"
 #include "live/play_session.h"
 #include "motion/retarget.h"
 #include "performer/performance_script.h"
@@ -38,6 +39,7 @@ struct RenderArgs {
   std::string performance;          // a routine (performer/performance_script.h) instead of a walk
   double from_s = 0.0, to_s = 0.0;  // its part to draw; to 0: to its end
   std::string game;                 // a demo game instead of the walk
+  std::string play;                 // a performance file the biped copies (the live loop)
   unsigned seed = 1;
 };
 
@@ -157,42 +159,34 @@ void render_game(const RenderArgs& a) {
               a.out.c_str());
 }
 
-void run_render(const RenderArgs& a) {
-  if (!a.game.empty()) return render_game(a);
-  if (!a.performance.empty()) return run_render_performance(a);
-  WalkSetup w = make_walk_setup(a.walk);
-  RolloutOptions o = w.rollout;
-  o.seconds = a.walk.seconds > 0 ? a.walk.seconds : 6.0;
-  o.record_every_frames = 1;
-  const RolloutResult r = run_rollout(w.skeleton, w.model.get(), w.reference, w.theta, o);
-
+// The contact sheet of `qpos` (every frame), and an MP4 of all of them where ffmpeg is installed.
+void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& qpos,
+                 const RenderArgs& a, const std::string& summary) {
   RenderOptions ro = default_render_options();
   ro.width = a.width;
   ro.height = a.height;
-  OffscreenRenderer renderer(w.model.get(), ro);
-  DataPtr data = make_data(w.model.get());
-  if (r.qpos.empty()) throw std::runtime_error("nothing to render: the walk ran no frame");
+  OffscreenRenderer renderer(model, ro);
+  DataPtr data = make_data(model);
+  if (qpos.empty()) throw std::runtime_error("nothing to render: no frame ran");
   const auto draw = [&](const std::vector<double>& q) {
     std::copy(q.begin(), q.end(), data->qpos);
-    mj_forward(w.model.get(), data.get());
+    mj_forward(model, data.get());
     return renderer.render(data.get());
   };
   // every frame for the video; without one, only the contact sheet's
   std::vector<Image> frames;
   if (a.video && ffmpeg_available())
-    for (const std::vector<double>& q : r.qpos) frames.push_back(draw(q));
+    for (const std::vector<double>& q : qpos) frames.push_back(draw(q));
   std::vector<Image> picked;
   const int n = std::max(1, a.sheet_frames);
   for (int i = 0; i < n; ++i) {
-    const size_t k = std::min<size_t>(r.qpos.size() - 1, i * r.qpos.size() / n);
-    picked.push_back(frames.empty() ? draw(r.qpos[k]) : frames[k]);
+    const size_t k = std::min<size_t>(qpos.size() - 1, i * qpos.size() / n);
+    picked.push_back(frames.empty() ? draw(qpos[k]) : frames[k]);
   }
   const auto parent = std::filesystem::path(a.out).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   write_png(contact_sheet(picked, std::min(n, 4), 4), a.out);
-  std::printf("%s: %s after %.2f s, %.2f m; contact sheet of %d frames: %s\n",
-              w.reference_name.c_str(), r.fell ? "FELL" : "walking", r.seconds, r.distance_m, n,
-              a.out.c_str());
+  std::printf("%s; contact sheet of %d frames: %s\n", summary.c_str(), n, a.out.c_str());
   if (a.video) {
     const std::string mp4 = std::filesystem::path(a.out).replace_extension(".mp4").string();
     if (!frames.empty()) {
@@ -202,6 +196,42 @@ void run_render(const RenderArgs& a) {
       std::printf("no video: ffmpeg is not installed\n");
     }
   }
+}
+
+// The biped copying a performance file through the live loop (baseline θ), frame by frame.
+void render_play(const RenderArgs& a) {
+  const Skeleton skeleton = make_character();
+  ModelPtr model = load_model(make_mjcf(skeleton));
+  auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
+  PlaySession session(skeleton, model.get(), walk, ThetaSource());
+  FileSource source(a.play, InputFormat::kAuto, false);
+  const long ticks = a.walk.seconds > 0 ? std::lround(a.walk.seconds * kPoseRateHz) : -1;
+  std::vector<std::vector<double>> qpos;
+  for (long k = 0; !source.ended() && (ticks < 0 || k < ticks); ++k) {
+    session.tick(source.next());
+    const mjData* d = session.walker().simulation().data();
+    qpos.emplace_back(d->qpos, d->qpos + model->nq);
+  }
+  char summary[512];
+  std::snprintf(summary, sizeof summary, "%s: %zu frames, %ld falls, upper body %.1f deg off",
+                a.play.c_str(), qpos.size(), session.stats().falls,
+                session.stats().upper_body_error_deg());
+  draw_frames(model.get(), qpos, a, summary);
+}
+
+void run_render(const RenderArgs& a) {
+  if (!a.game.empty()) return render_game(a);
+  if (!a.performance.empty()) return run_render_performance(a);
+  if (!a.play.empty()) return render_play(a);
+  WalkSetup w = make_walk_setup(a.walk);
+  RolloutOptions o = w.rollout;
+  o.seconds = a.walk.seconds > 0 ? a.walk.seconds : 6.0;
+  o.record_every_frames = 1;
+  const RolloutResult r = run_rollout(w.skeleton, w.model.get(), w.reference, w.theta, o);
+  char summary[512];
+  std::snprintf(summary, sizeof summary, "%s: %s after %.2f s, %.2f m", w.reference_name.c_str(),
+                r.fell ? "FELL" : "walking", r.seconds, r.distance_m);
+  draw_frames(w.model.get(), r.qpos, a, summary);
 }
 
 }  // namespace
@@ -230,6 +260,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--game", args->game,
                   "draw a demo game (stones or boxes) played by the scripted player: one PNG");
   cmd->add_option("--seed", args->seed, "the game's seed (default 1)");
+  cmd->add_option("--play", args->play,
+                  "draw the biped copying a performance file (the live loop, baseline θ)");
   cmd->callback([args] { run_render(*args); });
 }
 

@@ -38,3 +38,7 @@ set_tests_properties(cli.render_performance PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME cli.soak_short COMMAND kinectwalker soak --minutes 0.25 --fast --json)
 set_tests_properties(cli.soak_short PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
   "\"frames\":450.*\"ok\":true.*\"server_up\":true")
+add_test(NAME cli.render_play
+         COMMAND kinectwalker render --play ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --seconds 1
+                 --no-video --frames 2 --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/play.png)
+set_tests_properties(cli.render_play PROPERTIES PASS_REGULAR_EXPRESSION "wave.csv: 30 frames, [0-9]+ falls")
