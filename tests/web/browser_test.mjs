@@ -144,8 +144,10 @@ async function viewerChecks() {
   // 60 Hz state, frame rate
   const rates = await page.evaluate(() => ({ fps: window.kwViewer.stats.renderFps, hz: window.kwViewer.stats.stateHz,
     sim: window.kwViewer.stats.last.fps, rtf: window.kwViewer.stats.last.realtime_factor }));
-  // two states per 30 Hz frame (a loaded machine may run the loop slower than real time)
-  check(rates.hz > 1.6 * rates.sim && rates.sim > 10,
+  // the server sends two states per 30 Hz frame (cli.play_serves_states counts them exactly);
+  // what reaches a page busy drawing with SwiftShader varies with the machine's load (28–61 Hz
+  // measured here), so the page only has to see more states than poses
+  check(rates.hz > 1.1 * rates.sim && rates.sim > 10,
     `states arrive at ${rates.hz.toFixed(1)} Hz for ${rates.sim} poses/s (realtime factor ${rates.rtf}); ` +
     `the page draws ${rates.fps.toFixed(1)} frames/s (SwiftShader)`);
 
@@ -164,6 +166,8 @@ async function viewerChecks() {
 
   // reset: the biped starts over on the walk (its simulation time starts again)
   const last = () => page.evaluate(() => window.kwViewer.stats.last);
+  // a fall also starts the time over: wait until the walk has run a while
+  await until('a walk of 2 s', async () => (await last()).time > 2.0, 15000).catch(() => null);
   const before = (await last()).time;
   await page.click('#reset');
   const after = await until('the reset', async () => { const s = await last(); return s.time < before - 0.5 && s; }, 5000)
