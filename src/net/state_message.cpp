@@ -50,6 +50,18 @@ class Writer {
     raw("]");
   }
   void boolean(bool b) { raw(b ? "true" : "false"); }
+  // [w, x, y, z], each rounded to `step`
+  void quat(const Quat& q, double step) {
+    raw("[");
+    rounded(q.w(), step);
+    raw(",");
+    rounded(q.x(), step);
+    raw(",");
+    rounded(q.y(), step);
+    raw(",");
+    rounded(q.z(), step);
+    raw("]");
+  }
   // a string, escaped (invalid UTF-8 in the loop's strings replaced rather than thrown on)
   void string(const std::string& s) {
     raw(nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
@@ -80,16 +92,8 @@ std::string write_state_message(const StateMessage& state) {
   }
   w.raw("],\"quat\":[");
   for (size_t i = 0; i < state.body_orientations.size(); ++i) {
-    const Quat& q = state.body_orientations[i];
-    w.raw(i ? ",[" : "[");
-    w.rounded(q.w(), kQuaternionStep);
-    w.raw(",");
-    w.rounded(q.x(), kQuaternionStep);
-    w.raw(",");
-    w.rounded(q.y(), kQuaternionStep);
-    w.raw(",");
-    w.rounded(q.z(), kQuaternionStep);
-    w.raw("]");
+    if (i) w.raw(",");
+    w.quat(state.body_orientations[i], kQuaternionStep);
   }
   w.raw("]},\"input\":{\"present\":");
   w.boolean(state.input_present);
@@ -159,20 +163,13 @@ std::string write_state_message(const StateMessage& state) {
     w.raw(",\"objects\":[");
     for (size_t i = 0; i < state.objects.size(); ++i) {
       const StateObject& o = state.objects[i];
-      const Quat& q = o.orientation;
       w.raw(i ? ",{\"kind\":" : "{\"kind\":");
       w.string(o.kind);
       w.raw(",\"pos\":");
       w.vec3(o.position, kPositionStep_m);
-      w.raw(",\"quat\":[");
-      w.rounded(q.w(), kQuaternionStep);
-      w.raw(",");
-      w.rounded(q.x(), kQuaternionStep);
-      w.raw(",");
-      w.rounded(q.y(), kQuaternionStep);
-      w.raw(",");
-      w.rounded(q.z(), kQuaternionStep);
-      w.raw("],\"size\":");
+      w.raw(",\"quat\":");
+      w.quat(o.orientation, kQuaternionStep);
+      w.raw(",\"size\":");
       w.vec3(o.size, kPositionStep_m);
       w.raw("}");
     }
