@@ -15,6 +15,7 @@ void add_commands(CLI::App& app) {
   add_play_command(app);
   add_performances_command(app);
   add_soak_command(app);
+  add_report_command(app);
 }
 
 }  // namespace kw::app

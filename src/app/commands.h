@@ -19,5 +19,6 @@ void add_convert_command(CLI::App& app);
 void add_play_command(CLI::App& app);
 void add_performances_command(CLI::App& app);
 void add_soak_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace kw::app

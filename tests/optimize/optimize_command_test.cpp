@@ -107,6 +107,21 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
                         "parameterized_mean_walked_s", "baseline_mean_E"})
     EXPECT_TRUE(c.contains(k)) << k;
   EXPECT_EQ(c["per_point"].size(), 14u);
+  // `report`: Table 1 and the picture, from the table and from the run's checkpoint
+  const std::string figure = (dir / "space.png").string();
+  const CommandRun report =
+      run(std::string(KW_BINARY) + " report --params " + table + " --figure " + figure);
+  ASSERT_EQ(report.status, 0) << report.output;
+  EXPECT_THAT(report.output, HasSubstr("| initial points | 3 / 3 |"));
+  nlohmann::json rj = nlohmann::json::parse(report.output.substr(report.output.find('{')));
+  EXPECT_EQ(rj["points_done"], 3);
+  EXPECT_EQ(rj["initial_stage_successes"], 3);
+  EXPECT_EQ(rj["evaluations"], 3 * (3 * 6 + 1));
+  EXPECT_GT(fs::file_size(figure), 1000u);
+  const CommandRun from_checkpoint = run(std::string(KW_BINARY) + " report --checkpoint " +
+                                         (dir / "table.json.checkpoint").string() + " --json");
+  ASSERT_EQ(from_checkpoint.status, 0) << from_checkpoint.output;
+  EXPECT_THAT(from_checkpoint.output, HasSubstr("\"position\":3"));
   // a corrupted table is refused with the file named
   std::string text = read_text_file(table);
   text[text.find("\"E\": ") + 5] = '9';
