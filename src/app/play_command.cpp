@@ -17,7 +17,7 @@
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "core/error.h"
-#include "games/game.h"
+#include "games/game_world.h"
 #include "input/recording.h"
 #include "kinematics/forward_kinematics.h"
 #include "live/file_source.h"
@@ -116,35 +116,6 @@ std::string join_names(const std::vector<std::string>& names) {
 
 }  // namespace
 
-// What --game and the viewer's game command choose: the model (with the game's pools), the live
-// session on it and the game's rules.
-struct PlayWorld {
-  std::unique_ptr<GameModel> game_model;  // null without a game
-  ModelPtr model;
-  std::unique_ptr<PlaySession> session;
-  std::unique_ptr<Game> game;
-};
-
-PlayWorld make_play_world(const Skeleton& skeleton, std::shared_ptr<const ReferenceMotion> walk,
-                          const ThetaSource& theta, const std::string& game, unsigned seed) {
-  PlayWorld w;
-  if (game == "none") {
-    w.model = load_model(make_mjcf(skeleton));
-  } else {
-    GameModelOptions gmo;
-    gmo.seed = seed;
-    w.game_model = std::make_unique<GameModel>(make_game_model(skeleton, parse_game(game), gmo));
-    w.model = load_model(make_mjcf(skeleton, w.game_model->mjcf));
-  }
-  w.session = std::make_unique<PlaySession>(skeleton, w.model.get(), walk, theta);
-  if (w.game_model) {
-    GameOptions go;
-    go.seed = seed;
-    w.game = std::make_unique<Game>(*w.game_model, w.model.get(), go);
-  }
-  return w;
-}
-
 void run_play(const PlayArgs& a) {
   if (a.input.empty()) throw InputError("--input", 0, "give a file, routine:NAME or 'ws'");
   bool live = a.input == "ws";
@@ -158,7 +129,7 @@ void run_play(const PlayArgs& a) {
   if (!a.params.empty())
     theta =
         ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
-  PlayWorld world = make_play_world(skeleton, walk, theta, a.game, a.seed);
+  GameWorld world = make_game_world(skeleton, walk, theta, a.game, a.seed);
 
   const InputFormat format = parse_input_format(a.format, "--format");
   std::unique_ptr<FileSource> file;
@@ -234,7 +205,7 @@ void run_play(const PlayArgs& a) {
       if (req.game == "none" || req.game == "stones" || req.game == "boxes") {
         world.game.reset();  // the rules and the session first: they refer to the model
         world.session.reset();
-        world = make_play_world(skeleton, walk, theta, req.game, a.seed);
+        world = make_game_world(skeleton, walk, theta, req.game, a.seed);
       }
       if (req.recording == "live") {
         live = true;

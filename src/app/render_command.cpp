@@ -18,8 +18,8 @@
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "core/error.h"
-#include "games/game.h"
 #include "games/game_player.h"
+#include "games/game_world.h"
 #include "live/file_source.h"
 #include "live/play_session.h"
 #include "motion/retarget.h"
@@ -114,15 +114,11 @@ void run_render_performance(const RenderArgs& a) {
 void render_game(const RenderArgs& a) {
   const Skeleton skeleton = make_character();
   const GameKind kind = parse_game(a.game);
-  GameModelOptions gmo;
-  gmo.seed = a.seed;
-  const GameModel gm = make_game_model(skeleton, kind, gmo);
-  ModelPtr model = load_model(make_mjcf(skeleton, gm.mjcf));
   auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
-  PlaySession session(skeleton, model.get(), walk, ThetaSource());
-  GameOptions go;
-  go.seed = a.seed;
-  Game game(gm, model.get(), go);
+  GameWorld world = make_game_world(skeleton, walk, ThetaSource(), a.game, a.seed);
+  PlaySession& session = *world.session;
+  Game& game = *world.game;
+  const mjModel* model = world.model.get();
   const double seconds = a.walk.seconds > 0 ? a.walk.seconds : 8.0;
   const std::vector<PersonFrame> frames = game_player_frames(skeleton, kind, seconds);
   // the frame with the most thrown objects (and bullets) within 2.5 m of the pelvis, the last
@@ -146,10 +142,10 @@ void render_game(const RenderArgs& a) {
   ro.width = a.width;
   ro.height = a.height;
   ro.distance = 4.5;
-  OffscreenRenderer renderer(model.get(), ro);
-  DataPtr data = make_data(model.get());
+  OffscreenRenderer renderer(model, ro);
+  DataPtr data = make_data(model);
   std::copy(best.begin(), best.end(), data->qpos);
-  mj_forward(model.get(), data.get());
+  mj_forward(model, data.get());
   const auto parent = std::filesystem::path(a.out).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   write_png(renderer.render(data.get()), a.out);

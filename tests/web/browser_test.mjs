@@ -208,10 +208,16 @@ async function viewerChecks() {
   // the server restarts: the page reconnects by itself
   await stop(server);
   await sleep(500);
-  const again = await startServer(['--input', 'routine:stand', '--loop', '--serve', `127.0.0.1:${port}`]);
+  const again = await startServer(['--input', 'routine:stand', '--loop', '--game', 'boxes',
+    '--serve', `127.0.0.1:${port}`]);
   const reconnected = await until('the reconnect', () => page.evaluate(() => window.kwViewer.stats.connects >= 2 &&
     window.kwViewer.stats.last.input_health.source.includes('stand')), 15000).catch(() => false);
   check(reconnected, 'the page reconnects after a server restart and shows the new stream');
+  // the game chooser shows the game the server plays (started with --game, not chosen here)
+  await page.click('#status');  // nothing focused: the chooser follows the state
+  const chooser = await until('the game chooser', async () => (await page.inputValue('#game')) === 'boxes',
+    5000).catch(() => false);
+  check(chooser, `the game chooser shows the server's game (${await page.inputValue('#game')})`);
   await stop(again);
   const serverErrors = await page.evaluate(() => window.kwViewer.stats.errors);
   check(serverErrors.length === 0, `no error replies from the server (${JSON.stringify(serverErrors).slice(0, 200)})`);

@@ -78,6 +78,8 @@ function frame() {
     $('status').textContent = statusLine(latest);
     $('pause').textContent = latest.paused ? 'resume' : 'pause';
     if (document.activeElement !== $('controller')) $('controller').value = latest.controller;
+    // the game being played, also one started with `kw play --game` ("none" without one)
+    if (document.activeElement !== $('game')) $('game').value = latest.game ? latest.game.name : 'none';
     latest = null;
   }
   view.render();
