@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/error.h"
 
@@ -37,6 +40,21 @@ nlohmann::json vector_to_json(const Eigen::VectorXd& v) {
   nlohmann::json j = nlohmann::json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(number_to_json(v[i]));
   return j;
+}
+
+// An integer field within T's range: nlohmann's get<T>() of a JSON number outside it (a float
+// such as 6e19, from a digit string too long for 64 bits) is undefined behaviour (fuzz_checkpoint)
+template <typename T>
+T integer_from_json(const nlohmann::json& j, const char* name) {
+  const auto in_range = [](auto v) {
+    return std::cmp_greater_equal(v, std::numeric_limits<T>::min()) &&
+           std::cmp_less_equal(v, std::numeric_limits<T>::max());
+  };
+  if (j.is_number_unsigned() && in_range(j.get<std::uint64_t>()))
+    return static_cast<T>(j.get<std::uint64_t>());
+  if (j.is_number_integer() && !j.is_number_unsigned() && in_range(j.get<std::int64_t>()))
+    return static_cast<T>(j.get<std::int64_t>());
+  throw std::out_of_range(std::string(name) + ": not an integer in range");
 }
 
 Eigen::VectorXd vector_from_json(const nlohmann::json& j) {
@@ -311,13 +329,13 @@ Cmaes Cmaes::from_json(const nlohmann::json& j) {
   Cmaes c;
   try {
     const nlohmann::json& o = j.at("options");
-    c.options_.lambda = o.at("lambda").get<int>();
+    c.options_.lambda = integer_from_json<int>(o.at("lambda"), "lambda");
     c.options_.sigma0 = number_from_json(o.at("sigma0"));
     c.options_.lower = vector_from_json(o.at("lower"));
     c.options_.upper = vector_from_json(o.at("upper"));
     c.options_.bound_penalty = number_from_json(o.at("bound_penalty"));
-    c.options_.seed = o.at("seed").get<std::uint64_t>();
-    c.options_.max_iterations = o.at("max_iterations").get<int>();
+    c.options_.seed = integer_from_json<std::uint64_t>(o.at("seed"), "seed");
+    c.options_.max_iterations = integer_from_json<int>(o.at("max_iterations"), "max_iterations");
     c.options_.stop_fitness = number_from_json(o.at("stop_fitness"));
     c.options_.tol_fun = number_from_json(o.at("tol_fun"));
     c.options_.tol_x = number_from_json(o.at("tol_x"));
@@ -345,8 +363,8 @@ Cmaes Cmaes::from_json(const nlohmann::json& j) {
     for (size_t k = 0; k < pending; ++k)
       if (c.raw_[k].size() != n || c.candidates_[k].size() != n)
         throw std::out_of_range("pending sample size");
-    c.iteration_ = j.at("iteration").get<int>();
-    c.evaluations_ = j.at("evaluations").get<long>();
+    c.iteration_ = integer_from_json<int>(j.at("iteration"), "iteration");
+    c.evaluations_ = integer_from_json<long>(j.at("evaluations"), "evaluations");
     c.best_fitness_ = number_from_json(j.at("best_fitness"));
     for (const nlohmann::json& v : j.at("best_history"))
       c.best_history_.push_back(number_from_json(v));

@@ -1,6 +1,7 @@
 #include "params/json_fields.h"
 
 #include <cmath>
+#include <utility>
 
 #include "core/error.h"
 
@@ -35,6 +36,9 @@ double finite_number(const nlohmann::json& j, const Where& where) {
 
 long integer(const nlohmann::json& j, const Where& where, long min, long max) {
   if (!j.is_number_integer()) fail(where, "expected an integer");
+  // an unsigned value beyond long's range would wrap into it
+  if (j.is_number_unsigned() && std::cmp_greater(j.get<unsigned long>(), max))
+    fail(where, std::to_string(j.get<unsigned long>()) + " is above " + std::to_string(max));
   const long v = j.get<long>();
   if (v < min || v > max)
     fail(where, std::to_string(v) + " is outside [" + std::to_string(min) + ", " +

@@ -163,6 +163,29 @@ TEST(Cmaes, FromJsonRefusesOtherFormats) {
   EXPECT_THROW(Cmaes::from_json(j), InputError);
 }
 
+// fuzz_checkpoint's finding: integers that are no integers or out of their type's range (a seed
+// of 20 digits parses as a double) are refused, not converted
+TEST(Cmaes, FromJsonRefusesIntegersOutOfRange) {
+  Cmaes es(Eigen::VectorXd::Zero(3), CmaesOptions{});
+  for (const char* field : {"seed", "lambda", "max_iterations"}) {
+    for (const nlohmann::json& bad :
+         {nlohmann::json::parse("60451216379200822465"), nlohmann::json(6.0)}) {
+      nlohmann::json j = es.to_json();
+      j["options"][field] = bad;
+      EXPECT_THROW(Cmaes::from_json(j), InputError) << field << " = " << bad.dump();
+    }
+  }
+  nlohmann::json j = es.to_json();
+  j["options"]["seed"] = -1;
+  EXPECT_THROW(Cmaes::from_json(j), InputError);
+  j = es.to_json();
+  j["iteration"] = 1e12;
+  EXPECT_THROW(Cmaes::from_json(j), InputError);
+  j = es.to_json();
+  j["options"]["seed"] = 18446744073709551615ull;  // the largest seed is fine
+  EXPECT_EQ(Cmaes::from_json(j).to_json()["options"]["seed"], 18446744073709551615ull);
+}
+
 TEST(Cmaes, BoundsRespectedByEveryCandidate) {
   // optimum (5, …) lies outside the box [−1, 2]ⁿ: the solution is the corner 2·1
   CmaesOptions o = options(10, 1.0, -1);
