@@ -1,9 +1,12 @@
 #include "sim/mujoco_model.h"
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "character/mjcf.h"
 
@@ -13,6 +16,32 @@ namespace {
 // MuJoCo keeps the last compiled model in one process-wide slot (for mj_saveLastXML): compile one
 // model at a time, so parallel workers loading their own copies never share it
 std::mutex load_mutex;
+
+// MuJoCo's own warning handler prints to stdout (among a command's JSON output) and appends to
+// MUJOCO_LOG.TXT in whatever folder the program runs in. Warnings go to stderr instead, the same
+// kind at most once a second (a blown-up simulation warns at every step; the kind is the text
+// before its " Time = "); the counts stay in mjData::warning for whoever checks them.
+void warn_on_stderr(const char* message) {
+  using Clock = std::chrono::steady_clock;
+  static std::mutex mutex;
+  static std::string last_kind;
+  static Clock::time_point last{};
+  static long held_back = 0;
+  const std::string text = message;
+  const std::string kind = text.substr(0, text.find(" Time = "));
+  const std::lock_guard<std::mutex> lock(mutex);
+  const Clock::time_point now = Clock::now();
+  if (kind == last_kind && now - last < std::chrono::seconds(1)) {
+    ++held_back;
+    return;
+  }
+  if (held_back > 0)
+    std::fprintf(stderr, "[mujoco] (%ld more of the last warning held back)\n", held_back);
+  std::fprintf(stderr, "[mujoco] WARNING: %s\n", message);
+  last_kind = kind;
+  last = now;
+  held_back = 0;
+}
 
 // the VFS holds 2000 file name slots (about 2 MB): keep it off the stack, free its files on exit
 struct VfsDeleter {
@@ -57,6 +86,11 @@ Quat read_quat(const double* in) {
 }  // namespace
 
 ModelPtr load_model(const std::string& mjcf_xml, std::string* warning) {
+  static std::once_flag handler;
+  // (a handler the program set itself stays)
+  std::call_once(handler, [] {
+    if (!mju_user_warning) mju_user_warning = warn_on_stderr;
+  });
   const char* kFileName = "kinectwalker.xml";
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -78,6 +81,27 @@ TEST(MujocoModel, LoadModelReportsMuJoCosError) {
     EXPECT_NE(std::string(e.what()).find("nosuchshape"), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_model("not xml"), std::runtime_error);
+}
+
+// MuJoCo's warnings (a blown-up simulation warns at every step) go to stderr, not to stdout and
+// a MUJOCO_LOG.TXT in the current folder
+TEST(MujocoModel, WarningsGoToStderrNotToALogFile) {
+  const std::filesystem::path before = std::filesystem::current_path();
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("kw_mujoco_log_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::filesystem::current_path(dir);
+  World w;
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  mju_warning("test warning 1");
+  const std::string out = testing::internal::GetCapturedStdout();
+  const std::string err = testing::internal::GetCapturedStderr();
+  std::filesystem::current_path(before);
+  EXPECT_EQ(out, "");
+  EXPECT_NE(err.find("test warning 1"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "MUJOCO_LOG.TXT"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MujocoModel, BodyMapUsesMuJoCosAddresses) {
