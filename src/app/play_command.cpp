@@ -116,6 +116,28 @@ std::string join_names(const std::vector<std::string>& names) {
 
 }  // namespace
 
+// "trunk,arms,knees", any subset, or "none"
+PerformerCopy parse_copy(const std::string& text) {
+  PerformerCopy c{false, false, false};
+  if (text == "none") return c;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string part = text.substr(start, comma - start);
+    if (part == "trunk")
+      c.trunk = true;
+    else if (part == "arms")
+      c.arms = true;
+    else if (part == "knees")
+      c.knees = true;
+    else
+      throw InputError("--copy", 0,
+                       "expected trunk, arms, knees (comma-separated) or none, got '" + part + "'");
+    start = comma + 1;
+  }
+  return c;
+}
+
 void run_play(const PlayArgs& a) {
   if (a.input.empty()) throw InputError("--input", 0, "give a file, routine:NAME or 'ws'");
   bool live = a.input == "ws";
@@ -129,7 +151,9 @@ void run_play(const PlayArgs& a) {
   if (!a.params.empty())
     theta =
         ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
-  GameWorld world = make_game_world(skeleton, walk, theta, a.game, a.seed);
+  PlayOptions options;
+  options.copy = parse_copy(a.copy);
+  GameWorld world = make_game_world(skeleton, walk, theta, a.game, a.seed, options);
 
   const InputFormat format = parse_input_format(a.format, "--format");
   std::unique_ptr<FileSource> file;
@@ -205,7 +229,7 @@ void run_play(const PlayArgs& a) {
       if (req.game == "none" || req.game == "stones" || req.game == "boxes") {
         world.game.reset();  // the rules and the session first: they refer to the model
         world.session.reset();
-        world = make_game_world(skeleton, walk, theta, req.game, a.seed);
+        world = make_game_world(skeleton, walk, theta, req.game, a.seed, options);
       }
       if (req.recording == "live") {
         live = true;
@@ -266,6 +290,7 @@ void run_play(const PlayArgs& a) {
   nlohmann::json out;
   out["input"] = a.input;
   out["controller"] = theta.parameterized() ? "parameterized" : "baseline";
+  out["copy"] = a.copy;
   out["frames"] = s.frames;
   out["seconds"] = s.frames / kPoseRateHz;
   out["falls"] = s.falls;
@@ -349,6 +374,9 @@ void add_play_command(CLI::App& app) {
   cmd->add_option("--game", a->game,
                   "play a demo game: stones or boxes (default none; docs: src/games/game.h)");
   cmd->add_option("--seed", a->seed, "the game's seed: its throws and pool sizes (default 1)");
+  cmd->add_option("--copy", a->copy,
+                  "what of the person the biped copies: trunk, arms, knees (comma-separated, "
+                  "default all) or none; the rest follows the walk");
   cmd->add_option(
       "--recordings", a->recordings,
       "a folder of performance files the viewer may choose from (besides the routines)");

@@ -25,6 +25,8 @@ struct PlayArgs {
   bool print_url = false;     // "viewer: URL" on stdout once serving
   std::string game = "none";  // a demo game: stones, boxes (src/games/game.h)
   unsigned seed = 1;          // the game's seed: its throws and pool sizes
+  // what of the person the biped copies: any of trunk, arms, knees, comma-separated, or none
+  std::string copy = "trunk,arms,knees";
 };
 
 // Plays and prints the result (one JSON line; a summary line before it unless args.json).

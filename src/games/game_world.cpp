@@ -5,7 +5,8 @@
 namespace kw {
 
 GameWorld make_game_world(const Skeleton& skeleton, std::shared_ptr<const ReferenceMotion> walk,
-                          const ThetaSource& theta, const std::string& game, unsigned seed) {
+                          const ThetaSource& theta, const std::string& game, unsigned seed,
+                          const PlayOptions& options) {
   GameWorld w;
   if (game == "none") {
     w.model = load_model(make_mjcf(skeleton));
@@ -15,7 +16,8 @@ GameWorld make_game_world(const Skeleton& skeleton, std::shared_ptr<const Refere
     w.game_model = std::make_unique<GameModel>(make_game_model(skeleton, parse_game(game), gmo));
     w.model = load_model(make_mjcf(skeleton, w.game_model->mjcf));
   }
-  w.session = std::make_unique<PlaySession>(skeleton, w.model.get(), std::move(walk), theta);
+  w.session =
+      std::make_unique<PlaySession>(skeleton, w.model.get(), std::move(walk), theta, options);
   if (w.game_model) {
     GameOptions go;
     go.seed = seed;

@@ -23,6 +23,7 @@ struct GameWorld {
 // `game`: "none", "stones" or "boxes" (std::invalid_argument otherwise); `seed` places the
 // pools' throws and the game's schedule.
 GameWorld make_game_world(const Skeleton& skeleton, std::shared_ptr<const ReferenceMotion> walk,
-                          const ThetaSource& theta, const std::string& game, unsigned seed);
+                          const ThetaSource& theta, const std::string& game, unsigned seed,
+                          const PlayOptions& options = {});
 
 }  // namespace kw

@@ -48,12 +48,16 @@ void PlaySession::edit_reference(Pose& reference) {
   Pose performed = reference;
   apply_upper_body(skeleton_, *person_, performed);
   // the person's upper body, by the weight that eases it out when tracking is lost
-  for (int b = 0; b < skeleton_.size(); ++b)
-    if (skeleton_.bodies[b].upper_body)
+  const PerformerCopy& copy = options_.copy;
+  for (int b = 0; b < skeleton_.size(); ++b) {
+    if (!skeleton_.bodies[b].upper_body) continue;
+    const bool arm = b == kUpperArmL || b == kForearmL || b == kUpperArmR || b == kForearmR;
+    if (arm ? copy.arms : copy.trunk)
       reference.rotations[b] = walk.rotations[b].slerp(weight_, performed.rotations[b]);
+  }
   project_to_hinges(skeleton_, reference);
   // the knee bend: the pelvis lowered by the person's offset, feet kept (DESIGN §9)
-  const double p_y = p_y_ * weight_;
+  const double p_y = copy.knees ? p_y_ * weight_ : 0.0;
   if (p_y < 0.0) lower_pelvis(skeleton_, reference, -p_y);
   p_raw_ = performance_parameters(skeleton_, reference, walk, p_y);
   p_ = clamp_to_grid(p_raw_);

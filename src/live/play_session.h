@@ -18,8 +18,16 @@
 
 namespace kw {
 
+// What of the person the biped copies (DESIGN §9: all of it); the rest comes from the walk.
+struct PerformerCopy {
+  bool trunk = true;  // abdomen, chest, head
+  bool arms = true;   // upper arms, forearms
+  bool knees = true;  // the pelvis height offset, by bending the knees
+};
+
 struct PlayOptions {
   RolloutOptions rollout;  // the walker's settings (seconds and on_frame unused)
+  PerformerCopy copy;
   CalibrationOptions calibration;
   double hold_s = 1.0;  // tracking lost: the last good pose is held this long,
   double ease_s = 1.0;  // then the upper body eases back to the walk's over this

@@ -14,6 +14,11 @@ set_tests_properties(cli.bad_option_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.play_json COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --fast --seconds 4 --json)
 set_tests_properties(cli.play_json PROPERTIES PASS_REGULAR_EXPRESSION
   "\"P_max\".*\"P_mean\".*\"calibrated\":true.*\"falls\".*\"frames\":120.*\"input_frames_reused\".*\"latency_ms_p50\".*\"latency_ms_p99\".*\"pelvis_offset_error_m\".*\"realtime_factor\".*\"upper_body_error_deg\"")
+# --copy none: the walk alone, nothing of the person (it walks the whole file); a bad part refused
+add_test(NAME cli.play_copy_none COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/mixed.csv --copy none --fast --json)
+set_tests_properties(cli.play_copy_none PROPERTIES PASS_REGULAR_EXPRESSION "\"copy\":\"none\".*\"falls\":0,")
+add_test(NAME cli.play_bad_copy_is_an_error COMMAND kinectwalker play --input routine:wave --copy arms,legs)
+set_tests_properties(cli.play_bad_copy_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.play_bad_file_is_an_error COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/tests/data/broken/nan_value.bvh --fast)
 set_tests_properties(cli.play_bad_file_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.convert_csv_to_rec COMMAND kinectwalker convert ${PROJECT_SOURCE_DIR}/data/performances/squat.csv ${CMAKE_CURRENT_BINARY_DIR}/squat.rec)
