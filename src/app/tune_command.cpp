@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/cli_util.h"
 #include "app/walk_setup.h"
 #include "core/file_io.h"
 #include "optimize/cmaes.h"
@@ -27,13 +28,44 @@ struct TuneArgs {
   int threads = 0;  // 0: all cores
   double sigma = 0.1;
   std::string out = "out/theta.json";
+  // also score θ on the reference modulated by P + each of these offsets ("x,y,z;x,y,z"): E is
+  // the sum, so θ must walk them all (a single deterministic rollout rewards luck)
+  std::string also_offsets;
 };
+
+// "x,y,z;x,y,z;..." -> offsets
+std::vector<ModulationParams> parse_offsets(const std::string& text) {
+  std::vector<ModulationParams> out;
+  size_t start = 0;
+  while (start < text.size()) {
+    const size_t end = std::min(text.find(';', start), text.size());
+    out.push_back(parse_p(text.substr(start, end - start)));
+    start = end + 1;
+  }
+  return out;
+}
 
 void run_tune(const TuneArgs& a) {
   const WalkSetup w = make_walk_setup(a.walk);
   ObjectiveOptions objective;
   objective.rollout = w.rollout;
   const int threads = resolve_thread_count(a.threads);
+  // the references θ is scored on: the one of the walk options, then P + each offset
+  std::vector<std::shared_ptr<const ReferenceMotion>> references = {w.reference};
+  for (const ModulationParams& o : parse_offsets(a.also_offsets)) {
+    const ModulationParams p{w.p.x + o.x, w.p.y + o.y, w.p.z + o.z};
+    Motion base = load_base_walk(w.skeleton, a.walk.reference);
+    base = modulate_reference(w.skeleton, base, p).motion;
+    ReferenceMotion ref(w.skeleton, base);
+    references.push_back(std::make_shared<const ReferenceMotion>(
+        a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
+  }
+  const auto score = [&](const Theta& theta) {
+    double E = 0.0;
+    for (const auto& ref : references)
+      E += evaluate_objective(w.skeleton, w.model.get(), *ref, theta, objective).E;
+    return E;
+  };
 
   CmaesOptions co;
   co.seed = a.seed;
@@ -51,9 +83,7 @@ void run_tune(const TuneArgs& a) {
         evaluate_in_parallel(static_cast<int>(xs.size()), threads, [&](int i) {
           std::array<double, Theta::kSize> v;
           for (int j = 0; j < Theta::kSize; ++j) v[j] = xs[i][j];
-          return evaluate_objective(w.skeleton, w.model.get(), *w.reference, Theta::from_array(v),
-                                    objective)
-              .E;
+          return score(Theta::from_array(v));
         });
     cma.tell(fitness);
     const double elapsed =
@@ -68,8 +98,7 @@ void run_tune(const TuneArgs& a) {
   for (int j = 0; j < Theta::kSize; ++j) best[j] = cma.best_x()[j];
   // CMA-ES samples around its start but never evaluates it: a start better than every sample is
   // the answer
-  const double start_E =
-      evaluate_objective(w.skeleton, w.model.get(), *w.reference, w.theta, objective).E;
+  const double start_E = score(w.theta);
   const bool kept_start = start_E <= cma.best_fitness();
   const Theta theta = kept_start ? w.theta : Theta::from_array(best);
   const ObjectiveResult r =
@@ -87,6 +116,8 @@ void run_tune(const TuneArgs& a) {
                       {"evaluations", cma.evaluations()},
                       {"stop", cma.stop_reason()},
                       {"start_E", start_E},
+                      {"references", references.size()},
+                      {"E_all_references", kept_start ? start_E : cma.best_fitness()},
                       {"kept_start", kept_start}};
   const auto parent = std::filesystem::path(a.out).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
@@ -105,6 +136,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "evaluation threads (default: all cores)");
   cmd->add_option("--sigma", args->sigma, "initial CMA-ES step size (default 0.1)");
   cmd->add_option("--out", args->out, "θ file to write (default out/theta.json)");
+  cmd->add_option("--also", args->also_offsets,
+                  "also score θ on the references at P + each offset (x,y,z;x,y,z;...): E is "
+                  "the sum");
   cmd->callback([args] { run_tune(*args); });
 }
 
