@@ -141,13 +141,14 @@ PerformerCopy parse_copy(const std::string& text) {
 void run_play(const PlayArgs& a) {
   if (a.input.empty()) throw InputError("--input", 0, "give a file, routine:NAME or 'ws'");
   bool live = a.input == "ws";
-  if (!a.params.empty() && a.baseline)
-    throw InputError("--params", 0, "use --params or --baseline, not both");
+  if (!a.params.empty() + a.baseline + !a.theta.empty() > 1)
+    throw InputError("--params", 0, "use one of --params, --theta or --baseline");
   Skeleton skeleton = make_character();
   if (a.game != "none") parse_game(a.game);  // refuse an unknown name before any work
   auto walk = std::make_shared<const ReferenceMotion>(
       skeleton, load_motion_bvh(skeleton, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
   ThetaSource theta;
+  if (!a.theta.empty()) theta = ThetaSource(read_theta_file(a.theta));
   if (!a.params.empty())
     theta =
         ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
@@ -289,7 +290,9 @@ void run_play(const PlayArgs& a) {
   const double n = std::max<long>(1, s.frames);
   nlohmann::json out;
   out["input"] = a.input;
-  out["controller"] = theta.parameterized() ? "parameterized" : "baseline";
+  out["controller"] = theta.parameterized() ? "parameterized"
+                      : a.theta.empty()     ? "baseline"
+                                            : "theta:" + a.theta;
   out["copy"] = a.copy;
   out["frames"] = s.frames;
   out["seconds"] = s.frames / kPoseRateHz;
@@ -360,6 +363,8 @@ void add_play_command(CLI::App& app) {
       ->required();
   cmd->add_option("--format", a->format, "input format: " + input_format_names());
   cmd->add_option("--params", a->params, "parameter table (θ blended at the person's P)");
+  cmd->add_option("--theta", a->theta,
+                  "one θ for every P (a kw tune output or the ten named gains, JSON)");
   cmd->add_flag("--baseline", a->baseline,
                 "the baseline θ for every P (the default without --params)");
   cmd->add_flag("--fast", a->fast, "as fast as possible (same results), not paced to the clock");

@@ -10,9 +10,10 @@
 #include <fstream>
 #include <memory>
 
-#include "app/commands.h"
 #include "app/cli_util.h"
+#include "app/commands.h"
 #include "app/walk_setup.h"
+#include "core/error.h"
 #include "core/file_io.h"
 #include "optimize/cmaes.h"
 #include "optimize/parallel_evaluation.h"
@@ -31,6 +32,7 @@ struct TuneArgs {
   // also score θ on the reference modulated by P + each of these offsets ("x,y,z;x,y,z"): E is
   // the sum, so θ must walk them all (a single deterministic rollout rewards luck)
   std::string also_offsets;
+  double half_seconds = 10.0;  // the evaluation's halves (10 s: the paper's 20 s)
 };
 
 // "x,y,z;x,y,z;..." -> offsets
@@ -49,6 +51,8 @@ void run_tune(const TuneArgs& a) {
   const WalkSetup w = make_walk_setup(a.walk);
   ObjectiveOptions objective;
   objective.rollout = w.rollout;
+  if (!(a.half_seconds > 0)) throw InputError("--half-seconds", 0, "must be positive");
+  objective.half_seconds = a.half_seconds;
   const int threads = resolve_thread_count(a.threads);
   // the references θ is scored on: the one of the walk options, then P + each offset
   std::vector<std::shared_ptr<const ReferenceMotion>> references = {w.reference};
@@ -57,8 +61,8 @@ void run_tune(const TuneArgs& a) {
     Motion base = load_base_walk(w.skeleton, a.walk.reference);
     base = modulate_reference(w.skeleton, base, p).motion;
     ReferenceMotion ref(w.skeleton, base);
-    references.push_back(std::make_shared<const ReferenceMotion>(
-        a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
+    references.push_back(
+        std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
   }
   const auto score = [&](const Theta& theta) {
     double E = 0.0;
@@ -136,6 +140,8 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "evaluation threads (default: all cores)");
   cmd->add_option("--sigma", args->sigma, "initial CMA-ES step size (default 0.1)");
   cmd->add_option("--out", args->out, "θ file to write (default out/theta.json)");
+  cmd->add_option("--half-seconds", args->half_seconds,
+                  "seconds per half of the evaluation (default 10: the 20 s evaluation)");
   cmd->add_option("--also", args->also_offsets,
                   "also score θ on the references at P + each offset (x,y,z;x,y,z;...): E is "
                   "the sum");

@@ -30,6 +30,13 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "write a CSV line per 30 Hz frame (state of body and controller)");
 }
 
+Theta read_theta_file(const std::string& path) {
+  const std::string text = read_text_file(path, 1 << 20);
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw InputError(path, 0, "not valid JSON");
+  return theta_from_json(j.is_object() && j.contains("theta") ? j["theta"] : j, path);
+}
+
 WalkSetup make_walk_setup(const WalkArgs& a) {
   WalkSetup w;
   w.skeleton = make_character();
@@ -43,12 +50,7 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   ReferenceMotion ref(w.skeleton, base);
   w.reference = std::make_shared<const ReferenceMotion>(a.mirror ? ref.mirrored(w.skeleton) : ref);
   w.theta = baseline_theta();
-  if (!a.theta_file.empty()) {
-    const std::string text = read_text_file(a.theta_file, 1 << 20);
-    nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-    if (j.is_discarded()) throw InputError(a.theta_file, 0, "not valid JSON");
-    w.theta = theta_from_json(j.contains("theta") ? j["theta"] : j, a.theta_file);
-  }
+  if (!a.theta_file.empty()) w.theta = read_theta_file(a.theta_file);
   if (!a.params.empty()) {
     if (!a.theta_file.empty()) throw InputError("--params", 0, "give either --params or --theta");
     w.theta = blend_theta(read_param_table_for(a.params, w.skeleton), w.p);

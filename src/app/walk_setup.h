@@ -44,6 +44,10 @@ struct WalkSetup {
 
 WalkSetup make_walk_setup(const WalkArgs& args);
 
+// θ from a JSON file: `kw tune`'s output ({"theta": {...}}) or the named gains themselves; gains
+// not named keep their baseline value. Throws InputError naming the file.
+Theta read_theta_file(const std::string& path);
+
 // What the grid optimisation and the comparison simulate: character, model, base walk (a BVH
 // file; empty: the shipped base walk) and objective, and the identity a parameter table records.
 struct GridWorld {

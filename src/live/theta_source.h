@@ -1,5 +1,5 @@
 // Where the live controller's θ comes from (DESIGN §9): the optimised table blended by inverse
-// distance at the person's P, or the baseline θ for every P.
+// distance at the person's P, or one θ for every P (the baseline, or one from `kw tune`).
 #pragma once
 
 #include <memory>
@@ -15,9 +15,11 @@ class ThetaSource {
   ThetaSource() = default;
   // the table's blend (the table is shared, read-only)
   explicit ThetaSource(std::shared_ptr<const ParamTable> table) : table_(std::move(table)) {}
+  // this θ everywhere instead of the baseline
+  explicit ThetaSource(const Theta& fixed) : fixed_(fixed) {}
 
   Theta at(const ModulationParams& p) const {
-    return table_ && use_table_ ? blend_theta(*table_, p) : baseline_theta();
+    return table_ && use_table_ ? blend_theta(*table_, p) : fixed_;
   }
   bool has_table() const { return table_ != nullptr; }
   // switch between the table and the baseline (the viewer's controller switch); a source
@@ -27,6 +29,7 @@ class ThetaSource {
 
  private:
   std::shared_ptr<const ParamTable> table_;
+  Theta fixed_ = baseline_theta();  // without a table, or with it switched off
   bool use_table_ = true;
 };
 

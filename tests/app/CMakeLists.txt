@@ -19,6 +19,19 @@ add_test(NAME cli.play_copy_none COMMAND kinectwalker play --input ${PROJECT_SOU
 set_tests_properties(cli.play_copy_none PROPERTIES PASS_REGULAR_EXPRESSION "\"copy\":\"none\".*\"falls\":0,")
 add_test(NAME cli.play_bad_copy_is_an_error COMMAND kinectwalker play --input routine:wave --copy arms,legs)
 set_tests_properties(cli.play_bad_copy_is_an_error PROPERTIES WILL_FAIL TRUE)
+# --theta: one θ file for every P (here the baseline's gains written out, so the result must equal
+# the baseline's: same frames and falls)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_kstb.json "{\"theta\": {\"K_stb_pos\": 0.6267}}")
+add_test(NAME cli.play_theta_file COMMAND kinectwalker play --input routine:wave --seconds 3 --fast --json
+         --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_kstb.json)
+set_tests_properties(cli.play_theta_file PROPERTIES PASS_REGULAR_EXPRESSION "\"controller\":\"theta:[^\"]*theta_kstb.json\".*\"frames\":90")
+add_test(NAME cli.play_theta_and_baseline_is_an_error COMMAND kinectwalker play --input routine:wave --baseline
+         --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_kstb.json)
+set_tests_properties(cli.play_theta_and_baseline_is_an_error PROPERTIES WILL_FAIL TRUE)
+# tune --also: θ scored on extra modulated references (1 generation of 0.5 s halves)
+add_test(NAME cli.tune_also_references COMMAND kinectwalker tune --also "0,-0.005,0;0,0,0.005" --iterations 1
+         --threads 2 --half-seconds 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
+set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION "\"references\":3")
 add_test(NAME cli.play_bad_file_is_an_error COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/tests/data/broken/nan_value.bvh --fast)
 set_tests_properties(cli.play_bad_file_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.convert_csv_to_rec COMMAND kinectwalker convert ${PROJECT_SOURCE_DIR}/data/performances/squat.csv ${CMAKE_CURRENT_BINARY_DIR}/squat.rec)
