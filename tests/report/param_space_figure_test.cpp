@@ -15,6 +15,17 @@ std::string temp_png(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("kw_report_" + name + ".png")).string();
 }
 
+// pixels whose channels differ by more than 40: coloured, not grey, white or black
+int coloured_pixels(const Image& image) {
+  int n = 0;
+  for (int v = 0; v < image.height; ++v)
+    for (int u = 0; u < image.width; ++u) {
+      const uint8_t* p = image.at(u, v);
+      if (std::abs(p[0] - p[1]) > 40 || std::abs(p[1] - p[2]) > 40) ++n;
+    }
+  return n;
+}
+
 TEST(ParamSpaceFigure, DrawsDonePointsInColourAndPendingOnesNot) {
   ParamTable t = test::make_test_table();
   t.points.resize(10);  // the rest is "not optimised yet"
@@ -26,14 +37,8 @@ TEST(ParamSpaceFigure, DrawsDonePointsInColourAndPendingOnesNot) {
   const Image image = read_png(path);
   EXPECT_EQ(image.width, f.width);
   EXPECT_EQ(image.height, f.height);
-  // coloured (not grey) pixels appear: the done points' discs and the colour bar
-  int coloured = 0;
-  for (int v = 0; v < image.height; ++v)
-    for (int u = 0; u < image.width; ++u) {
-      const uint8_t* p = image.at(u, v);
-      if (std::abs(p[0] - p[1]) > 40 || std::abs(p[1] - p[2]) > 40) ++coloured;  // not grey
-    }
-  EXPECT_GT(coloured, 2000);
+  // coloured pixels appear: the done points' discs and the colour bar
+  EXPECT_GT(coloured_pixels(image), 2000);
   std::filesystem::remove(path);
 }
 
@@ -44,13 +49,7 @@ TEST(ParamSpaceFigure, AllPendingHasOnlyTheColourBarInColour) {
   const auto count_coloured = [](const ParamTable& t) {
     const std::string path = temp_png("count");
     write_param_space_png(t, ParamSpaceFigure{}, path);
-    const Image image = read_png(path);
-    int coloured = 0;
-    for (int v = 0; v < image.height; ++v)
-      for (int u = 0; u < image.width; ++u) {
-        const uint8_t* p = image.at(u, v);
-        if (std::abs(p[0] - p[1]) > 40 || std::abs(p[1] - p[2]) > 40) ++coloured;
-      }
+    const int coloured = coloured_pixels(read_png(path));
     std::filesystem::remove(path);
     return coloured;
   };
