@@ -12,7 +12,7 @@ struct PlayArgs {
   std::string format = "auto";
   std::string params;
   bool baseline = false;
-  std::string theta;  // a θ file (kw tune), one θ for every P
+  std::string theta;     // a θ file (kw tune), one θ for every P
   bool fast = false;     // as fast as possible instead of paced to the clock
   double seconds = 0.0;  // 0: the input's length (forever for "ws")
   bool loop = false;

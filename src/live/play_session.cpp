@@ -1,7 +1,6 @@
 #include "live/play_session.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -86,11 +85,7 @@ void PlaySession::tick(const PersonFrame* input, const std::function<void()>& mi
     } else {
       PersonPose pose = person_pose(*input, *calibration_);
       if (pose.upper_body_tracked && finite_pose(pose)) {
-        {
-          static const double a = std::getenv("KW_X_PYLP") ? std::atof(std::getenv("KW_X_PYLP")) : 1.0;
-          const double raw = std::clamp(pelvis_offset(pose, *calibration_), -0.2, 0.0);
-          p_y_ = person_ ? p_y_ + a * (raw - p_y_) : raw;
-        }
+        p_y_ = std::clamp(pelvis_offset(pose, *calibration_), -0.2, 0.0);
         person_ = std::move(pose);
         since_good_s_ = 0.0;
       } else {
