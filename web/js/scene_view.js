@@ -223,7 +223,9 @@ export class SceneView {
   // one animation frame: the camera eases after the walker, the light and ground come along
   render() {
     const now = performance.now();
-    const dt = Math.min(0.1, (now - this.lastFrame) / 1000);
+    // not capped: on a slow page (a few frames a second) a capped step let the walker leave the
+    // view; the factor below never exceeds 1, so a long pause just lands on the walker
+    const dt = Math.max(0, (now - this.lastFrame) / 1000);
     this.lastFrame = now;
     if (this.followed) this.target.lerp(this.followed, 1 - Math.exp(-FOLLOW_RATE * dt));
     this.camera.position.copy(this.target).add(CAMERA_OFFSET);
