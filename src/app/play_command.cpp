@@ -17,6 +17,7 @@
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "core/error.h"
+#include "core/text_split.h"
 #include "games/game_world.h"
 #include "input/recording.h"
 #include "kinematics/forward_kinematics.h"
@@ -120,10 +121,7 @@ std::string join_names(const std::vector<std::string>& names) {
 PerformerCopy parse_copy(const std::string& text) {
   PerformerCopy c{false, false, false};
   if (text == "none") return c;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = std::min(text.find(',', start), text.size());
-    const std::string part = text.substr(start, comma - start);
+  for (const std::string_view part : split_fields(text, ',')) {
     if (part == "trunk")
       c.trunk = true;
     else if (part == "arms")
@@ -131,9 +129,9 @@ PerformerCopy parse_copy(const std::string& text) {
     else if (part == "knees")
       c.knees = true;
     else
-      throw InputError("--copy", 0,
-                       "expected trunk, arms, knees (comma-separated) or none, got '" + part + "'");
-    start = comma + 1;
+      throw InputError(
+          "--copy", 0,
+          "expected trunk, arms, knees (comma-separated) or none, got '" + std::string(part) + "'");
   }
   return c;
 }

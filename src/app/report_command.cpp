@@ -1,8 +1,9 @@
-// kinectwalker report (--params TABLE | --checkpoint FILE) [--figure PNG] [--json]
-// What a grid optimisation made, as the paper reports it (Lee & Kwon 2017 §7): Table 1 (per stage
-// of the 0.8 scaling, successes / points, hours, mean CMA-ES iterations) and the picture of the
-// optimised parameter space. A checkpoint gives the same for a run still going, from the points
-// it has finished.
+// kinectwalker report (--params TABLE | --checkpoint FILE) [--figure PNG] [--table-out FILE]
+// [--json] What a grid optimisation made, as the paper reports it (Lee & Kwon 2017 §7): Table 1
+// (per stage of the 0.8 scaling, successes / points, hours, mean CMA-ES iterations) and the picture
+// of the optimised parameter space. A checkpoint gives the same for a run still going, from the
+// points it has finished, and --table-out writes those points as a table that play and compare
+// take, to try the blending before the run ends.
 #include <iostream>
 #include <memory>
 
@@ -17,7 +18,7 @@ namespace kw::app {
 namespace {
 
 struct ReportArgs {
-  std::string params, checkpoint, figure;
+  std::string params, checkpoint, figure, table_out;
   bool json = false;
 };
 
@@ -52,10 +53,12 @@ void run_report(const ReportArgs& args) {
       f.failure_E = table.settings["failure_E"].get<double>();
     write_param_space_png(table, f, args.figure);
   }
+  if (!args.table_out.empty()) write_param_table(args.table_out, table);
   nlohmann::json out = to_json(summary);
   out["source"] = source;
   if (!progress.is_null()) out["checkpoint_progress"] = progress;
   if (!args.figure.empty()) out["figure"] = args.figure;
+  if (!args.table_out.empty()) out["table_out"] = args.table_out;
   if (!args.json) std::cout << stage_table_markdown(summary);
   std::cout << out.dump() << "\n";
 }
@@ -71,6 +74,8 @@ void add_report_command(CLI::App& app) {
       cmd->add_option("--checkpoint", args->checkpoint, "a running optimisation's checkpoint");
   params->excludes(checkpoint);
   cmd->add_option("--figure", args->figure, "write the picture of the parameter space (PNG)");
+  cmd->add_option("--table-out", args->table_out,
+                  "write the points finished so far as a parameter table (for play, compare)");
   cmd->add_flag("--json", args->json, "print only the JSON line");
   cmd->callback([args] {
     if (args->params.empty() == args->checkpoint.empty())

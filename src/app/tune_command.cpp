@@ -15,6 +15,7 @@
 #include "app/walk_setup.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/text_split.h"
 #include "optimize/cmaes.h"
 #include "optimize/parallel_evaluation.h"
 #include "rollout/objective.h"
@@ -38,12 +39,9 @@ struct TuneArgs {
 // "x,y,z;x,y,z;..." -> offsets
 std::vector<ModulationParams> parse_offsets(const std::string& text) {
   std::vector<ModulationParams> out;
-  size_t start = 0;
-  while (start < text.size()) {
-    const size_t end = std::min(text.find(';', start), text.size());
-    out.push_back(parse_p(text.substr(start, end - start)));
-    start = end + 1;
-  }
+  if (text.empty()) return out;
+  for (const std::string_view offset : split_fields(text, ';'))
+    out.push_back(parse_p(std::string(offset)));
   return out;
 }
 
@@ -56,11 +54,11 @@ void run_tune(const TuneArgs& a) {
   const int threads = resolve_thread_count(a.threads);
   // the references θ is scored on: the one of the walk options, then P + each offset
   std::vector<std::shared_ptr<const ReferenceMotion>> references = {w.reference};
-  for (const ModulationParams& o : parse_offsets(a.also_offsets)) {
+  const std::vector<ModulationParams> offsets = parse_offsets(a.also_offsets);
+  const Motion base = offsets.empty() ? Motion{} : load_base_walk(w.skeleton, a.walk.reference);
+  for (const ModulationParams& o : offsets) {
     const ModulationParams p{w.p.x + o.x, w.p.y + o.y, w.p.z + o.z};
-    Motion base = load_base_walk(w.skeleton, a.walk.reference);
-    base = modulate_reference(w.skeleton, base, p).motion;
-    ReferenceMotion ref(w.skeleton, base);
+    ReferenceMotion ref(w.skeleton, modulate_reference(w.skeleton, base, p).motion);
     references.push_back(
         std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
   }

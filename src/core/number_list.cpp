@@ -1,18 +1,17 @@
 #include "core/number_list.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/text_split.h"
 
 namespace kw {
 
 std::vector<double> parse_number_list(const std::string& text, int count, const std::string& option,
                                       const std::string& expected) {
   std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  for (const std::string_view field : split_fields(text, ',')) {
+    const std::string item(field);
     try {
       size_t used = 0;
       v.push_back(std::stod(item, &used));

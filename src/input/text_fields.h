@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/text_split.h"
+
 namespace kw::input_detail {
 
 // limits beyond which an input is refused rather than allocated (STYLE: fail loudly at the edge)
@@ -38,9 +40,9 @@ class LineReader {
   int line_ = 0;
 };
 
-std::string_view trim(std::string_view s);
-// fields separated by `separator` (empty fields kept, so "1,2," has three)
-std::vector<std::string_view> split_fields(std::string_view line, char separator);
+// trim and split_fields (core/text_split.h), as the readers have always called them
+using kw::split_fields;
+using kw::trim;
 // words separated by spaces or tabs
 std::vector<std::string_view> split_words(std::string_view line);
 

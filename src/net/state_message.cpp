@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -40,28 +41,21 @@ class Writer {
     const double magnitude = std::floor(std::log10(std::fabs(v)));
     rounded(v, std::pow(10.0, magnitude - digits + 1));
   }
-  void vec3(const Vec3& v, double step) {
+  // [a, b, ...], each rounded to `step`
+  void rounded_array(std::initializer_list<double> values, double step) {
     raw("[");
-    rounded(v.x(), step);
-    raw(",");
-    rounded(v.y(), step);
-    raw(",");
-    rounded(v.z(), step);
+    const char* separator = "";
+    for (const double v : values) {
+      raw(separator);
+      rounded(v, step);
+      separator = ",";
+    }
     raw("]");
   }
+  void vec3(const Vec3& v, double step) { rounded_array({v.x(), v.y(), v.z()}, step); }
   void boolean(bool b) { raw(b ? "true" : "false"); }
-  // [w, x, y, z], each rounded to `step`
-  void quat(const Quat& q, double step) {
-    raw("[");
-    rounded(q.w(), step);
-    raw(",");
-    rounded(q.x(), step);
-    raw(",");
-    rounded(q.y(), step);
-    raw(",");
-    rounded(q.z(), step);
-    raw("]");
-  }
+  // [w, x, y, z]
+  void quat(const Quat& q, double step) { rounded_array({q.w(), q.x(), q.y(), q.z()}, step); }
   // a string, escaped (invalid UTF-8 in the loop's strings replaced rather than thrown on)
   void string(const std::string& s) {
     raw(nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));

@@ -26,5 +26,13 @@ TEST(NumberList, RejectsWordsAndNonFiniteValuesNamingTheOption) {
   EXPECT_THROW(parse_number_list("1,2x,3", 3, "--P", "x,y,z"), InputError);
 }
 
+TEST(NumberList, TakesSpacesAroundNumbersButNotAnEmptyField) {
+  EXPECT_EQ(parse_number_list("0.1, -0.2 , 0", 3, "--P", "x,y,z"),
+            (std::vector<double>{0.1, -0.2, 0.0}));
+  EXPECT_THROW(parse_number_list("1,2,", 3, "--P", "x,y,z"), InputError);
+  EXPECT_THROW(parse_number_list("1,,3", 3, "--P", "x,y,z"), InputError);
+  EXPECT_THROW(parse_number_list("", 3, "--P", "x,y,z"), InputError);
+}
+
 }  // namespace
 }  // namespace kw

@@ -18,6 +18,7 @@
 #include "input/recording.h"
 #include "optimize/grid_optimizer.h"
 #include "params/param_table.h"
+#include "support/scratch_dir.h"
 
 namespace kw {
 namespace {
@@ -26,11 +27,7 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
 fs::path test_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("kw_disk_faults_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::scratch_dir("disk_faults", name);
 }
 
 // While alive, files can grow to `bytes` only: the disk is "full" beyond that.

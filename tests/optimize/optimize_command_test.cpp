@@ -20,6 +20,7 @@
 #include "optimize/grid_optimizer.h"
 #include "optimize/mpi_evaluator.h"
 #include "params/param_table.h"
+#include "support/scratch_dir.h"
 
 namespace kw {
 namespace {
@@ -27,13 +28,8 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-// a fresh folder per test
 fs::path test_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("kw_optimize_cli_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::scratch_dir("optimize_cli", name);
 }
 
 struct CommandRun {
@@ -118,10 +114,19 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
   EXPECT_EQ(rj["initial_stage_successes"], 3);
   EXPECT_EQ(rj["evaluations"], 3 * (3 * 6 + 1));
   EXPECT_GT(fs::file_size(figure), 1000u);
-  const CommandRun from_checkpoint = run(std::string(KW_BINARY) + " report --checkpoint " +
-                                         (dir / "table.json.checkpoint").string() + " --json");
+  const std::string exported = (dir / "from_checkpoint.json").string();
+  const CommandRun from_checkpoint =
+      run(std::string(KW_BINARY) + " report --checkpoint " +
+          (dir / "table.json.checkpoint").string() + " --table-out " + exported + " --json");
   ASSERT_EQ(from_checkpoint.status, 0) << from_checkpoint.output;
   EXPECT_THAT(from_checkpoint.output, HasSubstr("\"position\":3"));
+  // the checkpoint's finished points, written as a table: the same points as the run's own table
+  const ParamTable partial = read_param_table(exported);
+  ASSERT_EQ(partial.points.size(), t.points.size());
+  for (size_t i = 0; i < t.points.size(); ++i) {
+    EXPECT_EQ(partial.points[i].E, t.points[i].E);
+    EXPECT_EQ(partial.points[i].theta.to_array(), t.points[i].theta.to_array());
+  }
   // a corrupted table is refused with the file named
   std::string text = read_text_file(table);
   text[text.find("\"E\": ") + 5] = '9';

@@ -1,0 +1,17 @@
+// Splitting short texts into fields: the readers' lines ("1.0, 2.0") and the command line's lists
+// ("trunk,arms", "0,0.1,0;0,-0.1,0"). Spaces and tabs around a field are not part of it.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+namespace kw {
+
+// without the spaces and tabs at either end
+std::string_view trim(std::string_view s);
+
+// fields separated by `separator`, each trimmed; empty fields are kept, so "1,2," has three and
+// "" has one (empty)
+std::vector<std::string_view> split_fields(std::string_view line, char separator);
+
+}  // namespace kw

@@ -1,0 +1,25 @@
+#include "core/text_split.h"
+
+#include <gtest/gtest.h>
+
+namespace kw {
+namespace {
+
+using Fields = std::vector<std::string_view>;
+
+TEST(TextSplit, TrimRemovesSpacesAndTabsAtTheEndsOnly) {
+  EXPECT_EQ(trim(" \t a b\t "), "a b");
+  EXPECT_EQ(trim("   "), "");
+  EXPECT_EQ(trim(""), "");
+}
+
+TEST(TextSplit, FieldsAreTrimmedAndEmptyOnesKept) {
+  EXPECT_EQ(split_fields("trunk, arms ,knees", ','), (Fields{"trunk", "arms", "knees"}));
+  EXPECT_EQ(split_fields("1,2,", ','), (Fields{"1", "2", ""}));
+  EXPECT_EQ(split_fields(",", ','), (Fields{"", ""}));
+  EXPECT_EQ(split_fields("", ','), (Fields{""}));
+  EXPECT_EQ(split_fields("0,0.1,0;0,-0.1,0", ';'), (Fields{"0,0.1,0", "0,-0.1,0"}));
+}
+
+}  // namespace
+}  // namespace kw
