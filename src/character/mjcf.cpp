@@ -8,17 +8,6 @@
 namespace kw {
 namespace {
 
-// 17 significant digits round-trip every double; + 0.0 turns -0 into 0
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x + 0.0);
-  return buf;
-}
-
-std::string vec(const Vec3& v) {
-  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
-}
-
 const char* integrator_name(MjIntegrator i) {
   switch (i) {
     case MjIntegrator::kEuler:
@@ -73,17 +62,18 @@ std::string geom_xml(const Body& body, const MjcfOptions& o) {
   std::string s = "<geom name=\"" + mjcf_geom_name(body) + "\"";
   switch (g.shape) {
     case Shape::kCapsule:
-      s += " type=\"capsule\" fromto=\"" + vec(g.from) + " " + vec(g.to) + "\" size=\"" +
-           num(g.radius) + "\"";
+      s += " type=\"capsule\" fromto=\"" + mjcf_vec(g.from) + " " + mjcf_vec(g.to) + "\" size=\"" +
+           mjcf_number(g.radius) + "\"";
       break;
     case Shape::kBox:
-      s += " type=\"box\" pos=\"" + vec(g.from) + "\" size=\"" + vec(g.half_size) + "\"";
+      s += " type=\"box\" pos=\"" + mjcf_vec(g.from) + "\" size=\"" + mjcf_vec(g.half_size) + "\"";
       break;
     case Shape::kSphere:
-      s += " type=\"sphere\" pos=\"" + vec(g.from) + "\" size=\"" + num(g.radius) + "\"";
+      s += " type=\"sphere\" pos=\"" + mjcf_vec(g.from) + "\" size=\"" + mjcf_number(g.radius) +
+           "\"";
       break;
   }
-  s += " mass=\"" + num(body.mass) + "\" contype=\"" + std::to_string(o.character_contype) +
+  s += " mass=\"" + mjcf_number(body.mass) + "\" contype=\"" + std::to_string(o.character_contype) +
        "\" conaffinity=\"" + std::to_string(o.character_conaffinity) + "\"/>";
   return s;
 }
@@ -91,8 +81,8 @@ std::string geom_xml(const Body& body, const MjcfOptions& o) {
 std::string joint_xml(const Body& body, const MjcfOptions& o) {
   const std::string name = "name=\"" + mjcf_joint_name(body) + "\"";
   // internal joints get the same armature and damping on every DoF
-  const std::string passive =
-      " armature=\"" + num(o.joint_armature) + "\" damping=\"" + num(o.joint_damping) + "\"";
+  const std::string passive = " armature=\"" + mjcf_number(o.joint_armature) + "\" damping=\"" +
+                              mjcf_number(o.joint_damping) + "\"";
   switch (body.joint) {
     case JointType::kFree:
       return "<freejoint " + name + "/>";
@@ -100,8 +90,9 @@ std::string joint_xml(const Body& body, const MjcfOptions& o) {
       return "<joint " + name + " type=\"ball\" pos=\"0 0 0\"" + passive + "/>";
     case JointType::kHinge:
       return "<joint " + name + " type=\"hinge\" pos=\"0 0 0\" axis=\"" +
-             vec(body.hinge_axis.normalized()) + "\" limited=\"true\" range=\"" +
-             num(body.range_min) + " " + num(body.range_max) + "\"" + passive + "/>";
+             mjcf_vec(body.hinge_axis.normalized()) + "\" limited=\"true\" range=\"" +
+             mjcf_number(body.range_min) + " " + mjcf_number(body.range_max) + "\"" + passive +
+             "/>";
   }
   return "";
 }
@@ -111,7 +102,7 @@ void body_xml(const Skeleton& sk, const std::vector<std::vector<int>>& children,
               const MjcfOptions& o, int depth, std::ostringstream& out) {
   const std::string pad(2 * depth, ' ');
   const Body& body = sk[b];
-  out << pad << "<body name=\"" << body.name << "\" pos=\"" << vec(body.offset) << "\">\n";
+  out << pad << "<body name=\"" << body.name << "\" pos=\"" << mjcf_vec(body.offset) << "\">\n";
   out << pad << "  " << joint_xml(body, o) << "\n";
   out << pad << "  " << geom_xml(body, o) << "\n";
   for (const auto& [name, xml] : o.body_attachments_xml)
@@ -121,6 +112,17 @@ void body_xml(const Skeleton& sk, const std::vector<std::vector<int>>& children,
 }
 
 }  // namespace
+
+// 17 significant digits round-trip every double; + 0.0 turns -0 into 0
+std::string mjcf_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x + 0.0);
+  return buf;
+}
+
+std::string mjcf_vec(const Vec3& v) {
+  return mjcf_number(v.x()) + " " + mjcf_number(v.y()) + " " + mjcf_number(v.z());
+}
 
 std::string mjcf_joint_name(const Body& body) {
   return body.name + "_joint";
@@ -143,17 +145,19 @@ std::string make_mjcf(const Skeleton& sk, const MjcfOptions& o) {
   // angles in radians as everywhere in the code; inertias come from the geoms, whose masses are
   // the skeleton's
   out << "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
-  out << "  <option timestep=\"" << num(o.timestep) << "\" gravity=\"" << vec(o.gravity)
-      << "\" integrator=\"" << integrator_name(o.integrator) << "\" solver=\""
-      << solver_name(o.solver) << "\" cone=\"" << cone_name(o.cone) << "\" iterations=\""
-      << o.solver_iterations << "\" tolerance=\"" << num(o.solver_tolerance) << "\"/>\n";
+  out << "  <option timestep=\"" << mjcf_number(o.timestep) << "\" gravity=\""
+      << mjcf_vec(o.gravity) << "\" integrator=\"" << integrator_name(o.integrator)
+      << "\" solver=\"" << solver_name(o.solver) << "\" cone=\"" << cone_name(o.cone)
+      << "\" iterations=\"" << o.solver_iterations << "\" tolerance=\""
+      << mjcf_number(o.solver_tolerance) << "\"/>\n";
   out << "  <size nconmax=\"" << o.max_contacts << "\" njmax=\"" << o.max_constraint_rows
       << "\"/>\n";
   // contact parameters for every geom, the floor's and extra bodies' included
   out << "  <default>\n"
-      << "    <geom condim=\"" << o.condim << "\" friction=\"" << num(o.friction) << " "
-      << num(o.torsional_friction) << " " << num(o.rolling_friction) << "\" solref=\""
-      << num(o.solref_timeconst) << " " << num(o.solref_dampratio) << "\"/>\n"
+      << "    <geom condim=\"" << o.condim << "\" friction=\"" << mjcf_number(o.friction) << " "
+      << mjcf_number(o.torsional_friction) << " " << mjcf_number(o.rolling_friction)
+      << "\" solref=\"" << mjcf_number(o.solref_timeconst) << " " << mjcf_number(o.solref_dampratio)
+      << "\"/>\n"
       << "  </default>\n";
   const bool checker = o.include_floor && o.floor_checker;
   if (checker || o.plain_sky) out << "  <asset>\n";
@@ -164,19 +168,20 @@ std::string make_mjcf(const Skeleton& sk, const MjcfOptions& o) {
            "height=\"256\" rgb1=\"0.82 0.84 0.87\" rgb2=\"0.68 0.71 0.75\"/>\n"
         << "    <material name=\"floor_material\" texture=\"floor_checker\" texuniform=\"true\" "
            "texrepeat=\""
-        << num(1.0 / o.floor_checker_size) << " " << num(1.0 / o.floor_checker_size) << "\"/>\n";
+        << mjcf_number(1.0 / o.floor_checker_size) << " " << mjcf_number(1.0 / o.floor_checker_size)
+        << "\"/>\n";
   // "flat" fills the skybox with rgb1 and its bottom face with rgb2
   if (o.plain_sky)
     out << "    <texture name=\"sky\" type=\"skybox\" builtin=\"flat\" width=\"16\" height=\"16\" "
            "rgb1=\""
-        << vec(o.sky_rgb) << "\" rgb2=\"" << vec(o.sky_rgb) << "\"/>\n";
+        << mjcf_vec(o.sky_rgb) << "\" rgb2=\"" << mjcf_vec(o.sky_rgb) << "\"/>\n";
   if (checker || o.plain_sky) out << "  </asset>\n";
   out << "  <worldbody>\n";
   if (o.include_floor)
     out << "    <geom name=\"" << kFloorGeomName << "\" type=\"plane\" size=\""
-        << num(o.floor_half_size) << " " << num(o.floor_half_size) << " 1\" contype=\""
-        << o.floor_contype << "\" conaffinity=\"" << o.floor_conaffinity << "\""
-        << (checker ? " material=\"floor_material\"" : "") << "/>\n";
+        << mjcf_number(o.floor_half_size) << " " << mjcf_number(o.floor_half_size)
+        << " 1\" contype=\"" << o.floor_contype << "\" conaffinity=\"" << o.floor_conaffinity
+        << "\"" << (checker ? " material=\"floor_material\"" : "") << "/>\n";
   body_xml(sk, children, 0, o, 2, out);
   if (!o.extra_bodies_xml.empty()) out << o.extra_bodies_xml << "\n";
   out << "  </worldbody>\n";

@@ -97,6 +97,11 @@ inline constexpr const char* kFloorGeomName = "floor";
 std::string mjcf_joint_name(const Body& body);
 std::string mjcf_geom_name(const Body& body);
 
+// Numbers in MJCF attributes: 17 significant digits (every double reads back the same), -0 as 0;
+// a vector as "x y z". For other code that writes MJCF (the games' objects).
+std::string mjcf_number(double x);
+std::string mjcf_vec(const Vec3& v);
+
 // The MJCF document of the skeleton in the world described by `options`: one <body> per skeleton
 // body nested by parent at its offset (identity orientation, so qpos = 0 / identity quaternions is
 // the rest pose), a free joint on the root, ball joints and limited hinges at the body origins, and

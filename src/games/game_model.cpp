@@ -1,24 +1,14 @@
 #include "games/game_model.h"
 
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <stdexcept>
 
 #include "character/character.h"
+#include "character/mjcf.h"
 
 namespace kw {
 namespace {
-
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x + 0.0);
-  return buf;
-}
-
-std::string vec(const Vec3& v) {
-  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
-}
 
 // a uniform number in [0, 1) from the generator's bits (the same on every platform)
 double unit(std::mt19937_64& rng) {
@@ -43,13 +33,13 @@ std::string colour(ObjectKind k) {
 std::string slot_xml(const PoolSlot& s, const GameModelOptions& o) {
   const bool bullet = s.kind == ObjectKind::kBullet;
   const std::string type = s.kind == ObjectKind::kBox ? "box" : "sphere";
-  const std::string size = s.kind == ObjectKind::kBox ? vec(s.size) : num(s.size.x());
-  return "    <body name=\"" + s.name + "\" pos=\"" + vec(s.park) + "\">\n" +
+  const std::string size = s.kind == ObjectKind::kBox ? mjcf_vec(s.size) : mjcf_number(s.size.x());
+  return "    <body name=\"" + s.name + "\" pos=\"" + mjcf_vec(s.park) + "\">\n" +
          "      <freejoint name=\"" + s.name + "_joint\"/>\n" + "      <geom name=\"" + s.name +
-         "_geom\" type=\"" + type + "\" size=\"" + size + "\" mass=\"" + num(s.mass) +
+         "_geom\" type=\"" + type + "\" size=\"" + size + "\" mass=\"" + mjcf_number(s.mass) +
          "\" contype=\"" + (bullet ? "8" : "5") + "\" conaffinity=\"" + (bullet ? "1" : "9") +
-         "\" solref=\"" + num(o.object_solref_timeconst) + " 1\" solmix=\"" + num(o.object_solmix) +
-         "\" rgba=\"" + colour(s.kind) + "\"/>\n" + "    </body>";
+         "\" solref=\"" + mjcf_number(o.object_solref_timeconst) + " 1\" solmix=\"" +
+         mjcf_number(o.object_solmix) + "\" rgba=\"" + colour(s.kind) + "\"/>\n" + "    </body>";
 }
 
 }  // namespace
@@ -139,15 +129,15 @@ GameModel make_game_model(const Skeleton& sk, GameKind game, const GameModelOpti
       const Vec3 from = h.grip - o.stick_behind_grip * kForward;
       const Vec3 to = from + o.stick_length * kForward;
       h.muzzle = to;
-      geom = "type=\"capsule\" fromto=\"" + vec(from) + " " + vec(to) + "\" size=\"" +
-             num(o.stick_radius) + "\" mass=\"" + num(o.stick_mass) + "\"";
+      geom = "type=\"capsule\" fromto=\"" + mjcf_vec(from) + " " + mjcf_vec(to) + "\" size=\"" +
+             mjcf_number(o.stick_radius) + "\" mass=\"" + mjcf_number(o.stick_mass) + "\"";
     } else {
       // the barrel along the forearm, from the grip to the muzzle
       h.kind = ObjectKind::kGun;
       h.muzzle = h.grip - o.gun_length * kUp;
-      geom = "type=\"box\" pos=\"" + vec(0.5 * (h.grip + h.muzzle)) + "\" size=\"" +
-             vec(Vec3(o.gun_half_width, o.gun_half_width, 0.5 * o.gun_length)) + "\" mass=\"" +
-             num(o.gun_mass) + "\"";
+      geom = "type=\"box\" pos=\"" + mjcf_vec(0.5 * (h.grip + h.muzzle)) + "\" size=\"" +
+             mjcf_vec(Vec3(o.gun_half_width, o.gun_half_width, 0.5 * o.gun_length)) + "\" mass=\"" +
+             mjcf_number(o.gun_mass) + "\"";
     }
     h.body = std::string(object_kind_name(h.kind)) + suffix;
     gm.mjcf.body_attachments_xml.emplace_back(
