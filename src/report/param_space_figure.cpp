@@ -139,13 +139,18 @@ void draw_point(cairo_t* cr, const Panel& p, const TablePoint& point, const Para
     cairo_set_line_width(cr, 2.0);
     cairo_stroke(cr);
     disc(cr, ex, ey, 8, c);
+    // the stage above the ring on the side away from P_z = 0: the dot moves toward P = 0 (up,
+    // and sideways toward the middle column), so that corner stays free
     cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    text(cr, x + 15, y - 10, scale_label(point.stage), 11);
+    const bool right = point.requested_P.z > 0;
+    text(cr, right ? x + 11 : x - 11, y - 11, scale_label(point.stage), 10.5, right ? 0.0 : 1.0);
   } else {
     disc(cr, x, y, 13, c);
   }
+  // E below the grid point (its ring), not the dot: the dots of neighbouring points can lie
+  // close together, the grid points never do
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  text(cr, ex, ey + (point.stage > 0 ? 21 : 27), fixed(point.E, 0), 11, 0.5);
+  text(cr, x, y + 27, fixed(point.E, 0), 11, 0.5);
 }
 
 void draw_pending(cairo_t* cr, const Panel& p, const ModulationParams& P) {
