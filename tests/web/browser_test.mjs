@@ -144,12 +144,15 @@ async function viewerChecks() {
   // 60 Hz state, frame rate
   const rates = await page.evaluate(() => ({ fps: window.kwViewer.stats.renderFps, hz: window.kwViewer.stats.stateHz,
     sim: window.kwViewer.stats.last.fps, rtf: window.kwViewer.stats.last.realtime_factor }));
-  // the server sends two states per 30 Hz frame (cli.play_serves_states counts them exactly);
-  // what reaches a page busy drawing with SwiftShader varies with the machine's load (28–61 Hz
-  // measured here), so the page only has to see more states than poses
-  check(rates.hz > 1.1 * rates.sim && rates.sim > 10,
+  // the server sends two states per 30 Hz frame (cli.play_serves_states counts them exactly) and
+  // keeps only the newest for a client that reads slowly; what reaches a page busy drawing with
+  // SwiftShader varies with the machine's load (28–61 Hz measured here, 30.6 Hz at 4 frames/s in
+  // a fresh clone beside other tests). A page drawing 15 frames/s or more must see more states
+  // than poses; a starved one must still get a live stream, at least one state per two poses
+  const wanted = rates.fps >= 15 ? 1.1 * rates.sim : 0.5 * rates.sim;
+  check(rates.hz > wanted && rates.sim > 10,
     `states arrive at ${rates.hz.toFixed(1)} Hz for ${rates.sim} poses/s (realtime factor ${rates.rtf}); ` +
-    `the page draws ${rates.fps.toFixed(1)} frames/s (SwiftShader)`);
+    `the page draws ${rates.fps.toFixed(1)} frames/s (SwiftShader; wanted more than ${wanted.toFixed(1)} Hz)`);
 
   // the plots update
   const plotHash = () => page.evaluate(() => {
