@@ -1,9 +1,10 @@
 // kinectwalker report (--params TABLE | --checkpoint FILE) [--figure PNG] [--table-out FILE]
-// [--json] What a grid optimisation made, as the paper reports it (Lee & Kwon 2017 §7): Table 1
-// (per stage of the 0.8 scaling, successes / points, hours, mean CMA-ES iterations) and the picture
-// of the optimised parameter space. A checkpoint gives the same for a run still going, from the
-// points it has finished, and --table-out writes those points as a table that play and compare
-// take, to try the blending before the run ends.
+//                     [--json]
+// What a grid optimisation made, as the paper reports it (Lee & Kwon 2017 §7): Table 1 (per stage
+// of the 0.8 scaling, successes / points, hours, mean CMA-ES iterations) and the picture of the
+// optimised parameter space. A checkpoint gives the same for a run still going, from the points
+// it has finished; --table-out writes those points as a table that play and compare take, to try
+// the blending before the run ends.
 #include <iostream>
 #include <memory>
 
