@@ -23,6 +23,10 @@ std::string default_base_walk_path() {
   return std::string(KW_DATA_DIR) + "/base_walk.bvh";
 }
 
+std::string default_param_table_path() {
+  return std::string(KW_DATA_DIR) + "/params/paper_grid.json";
+}
+
 Motion load_base_walk(const Skeleton& skeleton, const std::string& path) {
   const std::string p = path.empty() ? default_base_walk_path() : path;
   if (path.empty() && !std::filesystem::exists(p)) return synthesize_base_walk(skeleton);

@@ -13,6 +13,8 @@ ModulationParams parse_p(const std::string& text);
 
 // The shipped base walk (data/base_walk.bvh), or the walk synthesised anew if the file is absent.
 std::string default_base_walk_path();
+// the shipped parameter table of the paper grid run (docs/optimization.md)
+std::string default_param_table_path();
 Motion load_base_walk(const Skeleton& skeleton, const std::string& path = "");
 
 }  // namespace kw::app

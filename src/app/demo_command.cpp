@@ -1,6 +1,7 @@
 // kinectwalker demo: the project's main job. It builds the reference walk and the modulated
 // reference of one grid corner and writes both as BVH for any viewer (Blender, bvhacker), then
-// plays the mixed routine with the browser viewer on: the biped copies a person live.
+// plays the mixed routine with the browser viewer on: the biped copies a person live, θ blended
+// from the shipped parameter table (the baseline θ with --baseline or without the table).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -24,6 +25,8 @@ void add_demo_command(CLI::App& app) {
   play->serve = "127.0.0.1:8080";
   play->print_url = true;
   auto no_viewer = std::make_shared<bool>(false);
+  cmd->add_flag("--baseline", play->baseline,
+                "the baseline θ instead of the shipped parameter table");
   cmd->add_option("--serve", play->serve, "where the viewer listens, HOST:PORT (port 0: any free)");
   cmd->add_flag("--fast", play->fast, "play as fast as possible instead of in real time");
   cmd->add_flag("--loop", play->loop, "play the routine over and over (until Ctrl-C)");
@@ -55,7 +58,11 @@ void add_demo_command(CLI::App& app) {
     std::printf(
         "next: ./kw walk (the 20 s evaluation), ./kw render --out out/walk.png (pictures)\n");
     if (*no_viewer) return;
-    std::printf("playing the mixed routine (%s)\n", play->fast ? "fast" : "real time");
+    // the shipped table (docs/optimization.md) when the checkout has it, else the baseline θ
+    if (!play->baseline && std::filesystem::exists(default_param_table_path()))
+      play->params = default_param_table_path();
+    std::printf("playing the mixed routine (%s, θ from %s)\n", play->fast ? "fast" : "real time",
+                play->params.empty() ? "the baseline" : play->params.c_str());
     std::fflush(stdout);
     run_play(*play);
   });

@@ -36,7 +36,7 @@ add_test(NAME cli.play_bad_file_is_an_error COMMAND kinectwalker play --input ${
 set_tests_properties(cli.play_bad_file_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.convert_csv_to_rec COMMAND kinectwalker convert ${PROJECT_SOURCE_DIR}/data/performances/squat.csv ${CMAKE_CURRENT_BINARY_DIR}/squat.rec)
 # the viewer's side of play and demo: served on a free port, the state streamed at 60 Hz (two
-# states per 30 Hz frame), the URL printed
+# states per 30 Hz frame), the URL printed; the demo blends θ from the shipped table
 add_test(NAME cli.play_serves_states
          COMMAND kinectwalker play --input routine:wave --seconds 2 --fast --serve 127.0.0.1:0 --json)
 set_tests_properties(cli.play_serves_states PROPERTIES PASS_REGULAR_EXPRESSION
@@ -44,7 +44,7 @@ set_tests_properties(cli.play_serves_states PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.demo_prints_the_viewer_url
          COMMAND kinectwalker demo --fast --seconds 2 --serve 127.0.0.1:0)
 set_tests_properties(cli.demo_prints_the_viewer_url PROPERTIES PASS_REGULAR_EXPRESSION
-  "base walk .*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
+  "base walk .*from [^)]*data/params/paper_grid\\.json\\).*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
 add_test(NAME cli.unknown_routine_is_an_error COMMAND kinectwalker play --input routine:nope)
 set_tests_properties(cli.unknown_routine_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.render_performance
