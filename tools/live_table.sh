@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The live loop on every performance: the project's own (data/performances) and the real Kinect v2
 # recordings beside the checkout (../shared/data/kinect2), one markdown row each, from
-# `./kw play --input FILE --fast --json` with the baseline θ, or with --params TABLE if given;
-# --copy LIST is passed on (docs/live.md). The last line sums the falls.
-#   tools/live_table.sh [--params TABLE] [--copy trunk,arms,knees|none]
+# `./kw play --input FILE --fast --json` with the baseline θ, or with --params TABLE or --theta FILE
+# if given; --copy LIST is passed on (docs/live.md). The last line sums the falls.
+#   tools/live_table.sh [--params TABLE | --theta FILE] [--copy trunk,arms,knees|none]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 controller=(--baseline)
@@ -11,8 +11,9 @@ extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --params) controller=(--params "$2"); shift 2 ;;
+    --theta) controller=(--theta "$2"); shift 2 ;;
     --copy) extra+=(--copy "$2"); shift 2 ;;
-    *) echo "usage: $0 [--params TABLE] [--copy LIST]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--params TABLE | --theta FILE] [--copy LIST]" >&2; exit 2 ;;
   esac
 done
 files=(data/performances/*.csv)

@@ -146,11 +146,16 @@ void run_play(const PlayArgs& a) {
   auto walk = std::make_shared<const ReferenceMotion>(
       skeleton, load_motion_bvh(skeleton, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
   ThetaSource theta;
-  if (!a.theta.empty()) theta = ThetaSource(read_theta_file(a.theta));
+  PlayOptions options;
+  if (!a.theta.empty()) {
+    // the θ with the controller settings it was tuned under
+    const ThetaFile file = read_theta_file(a.theta);
+    theta = ThetaSource(file.theta);
+    apply_controller(file, 0.0, -1.0, options.rollout);
+  }
   if (!a.params.empty())
     theta =
         ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
-  PlayOptions options;
   options.copy = parse_copy(a.copy);
   GameWorld world = make_game_world(skeleton, walk, theta, a.game, a.seed, options);
 
@@ -291,6 +296,7 @@ void run_play(const PlayArgs& a) {
   out["controller"] = theta.parameterized() ? "parameterized"
                       : a.theta.empty()     ? "baseline"
                                             : "theta:" + a.theta;
+  out["controller_settings"] = controller_json(options.rollout);
   out["copy"] = a.copy;
   out["frames"] = s.frames;
   out["seconds"] = s.frames / kPoseRateHz;

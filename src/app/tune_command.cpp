@@ -108,6 +108,7 @@ void run_tune(const TuneArgs& a) {
   nlohmann::json j = {{"format", "kinectwalker-theta"},
                       {"version", 1},
                       {"theta", to_json(theta)},
+                      {"controller", controller_json(w.rollout)},
                       {"E", r.E},
                       {"fell", r.fell()},
                       {"distance_m", r.halves[0].distance_m + r.halves[1].distance_m},

@@ -1,6 +1,7 @@
 #include "app/walk_setup.h"
 
 #include <fstream>
+#include <sstream>
 
 #include "app/cli_util.h"
 #include "character/character.h"
@@ -24,17 +25,69 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
   cmd->add_flag("--mirror", a.mirror, "walk the mirrored reference");
   cmd->add_option("--push", a.push, "push at the chest: FORCE_N,DURATION_S,EVERY_S (first at 2 s)");
   cmd->add_option("--push-dir", a.push_dir, "push direction x,y: forward, left (default 0,1)");
-  cmd->add_option("--kt", a.kt, "joint tracking stiffness Kt, 1/s² (default 30)");
-  cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 300)");
+  cmd->add_option("--kt", a.kt,
+                  "joint tracking stiffness Kt, 1/s² (default: the θ file's, else 120)");
+  cmd->add_option("--heading-gain", a.heading_gain,
+                  "swing-hip turn toward the start heading, per rad of yaw error (default: the θ "
+                  "file's, else 0)");
+  cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 2000)");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller)");
 }
 
-Theta read_theta_file(const std::string& path) {
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+ThetaFile read_theta_file(const std::string& path) {
   const std::string text = read_text_file(path, 1 << 20);
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) throw InputError(path, 0, "not valid JSON");
-  return theta_from_json(j.is_object() && j.contains("theta") ? j["theta"] : j, path);
+  ThetaFile f;
+  f.theta = theta_from_json(j.is_object() && j.contains("theta") ? j["theta"] : j, path);
+  if (!j.is_object() || !j.contains("controller")) return f;
+  const nlohmann::json& c = j["controller"];
+  if (!c.is_object()) throw InputError(path, 0, "\"controller\" is not an object");
+  // each setting: a finite number in its range
+  const auto number = [&](const char* name, double lo, double hi) -> std::optional<double> {
+    if (!c.contains(name)) return std::nullopt;
+    if (!c[name].is_number())
+      throw InputError(path, 0, std::string("controller.") + name + " is not a number");
+    const double v = c[name].get<double>();
+    if (!(v >= lo && v <= hi))
+      throw InputError(path, 0,
+                       std::string("controller.") + name + " is outside [" + format_number(lo) +
+                           ", " + format_number(hi) + "]");
+    return v;
+  };
+  f.kt = number("kt", 1.0, 1e4);
+  f.heading_gain = number("heading_gain", 0.0, 10.0);
+  for (const auto& [key, value] : c.items())
+    if (key != "kt" && key != "heading_gain")
+      throw InputError(path, 0, "unknown controller field '" + key + "'");
+  return f;
+}
+
+void apply_controller(const ThetaFile& file, double kt, double heading_gain,
+                      RolloutOptions& rollout) {
+  if (kt > 0)
+    rollout.gains = TrackingGains::critically_damped(kt);
+  else if (file.kt)
+    rollout.gains = TrackingGains::critically_damped(*file.kt);
+  if (heading_gain >= 0)
+    rollout.controller.heading_gain = heading_gain;
+  else if (file.heading_gain)
+    rollout.controller.heading_gain = *file.heading_gain;
+}
+
+nlohmann::json controller_json(const RolloutOptions& rollout) {
+  return {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
 }
 
 WalkSetup make_walk_setup(const WalkArgs& a) {
@@ -50,7 +103,9 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   ReferenceMotion ref(w.skeleton, base);
   w.reference = std::make_shared<const ReferenceMotion>(a.mirror ? ref.mirrored(w.skeleton) : ref);
   w.theta = baseline_theta();
-  if (!a.theta_file.empty()) w.theta = read_theta_file(a.theta_file);
+  ThetaFile file{w.theta, std::nullopt, std::nullopt};
+  if (!a.theta_file.empty()) file = read_theta_file(a.theta_file);
+  w.theta = file.theta;
   if (!a.params.empty()) {
     if (!a.theta_file.empty()) throw InputError("--params", 0, "give either --params or --theta");
     w.theta = blend_theta(read_param_table_for(a.params, w.skeleton), w.p);
@@ -62,7 +117,7 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   }
   if (a.torque_limit > 0)
     w.rollout.hybrid.ball_torque_limit = w.rollout.hybrid.hinge_torque_limit = a.torque_limit;
-  if (a.kt > 0) w.rollout.gains = TrackingGains::critically_damped(a.kt);
+  apply_controller(file, a.kt, a.heading_gain, w.rollout);
   if (!a.trace.empty()) {
     auto out = std::make_shared<std::ofstream>(a.trace);
     if (!*out) throw InputError(a.trace, 0, "cannot write the trace");

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "optimize/generation_evaluator.h"
@@ -24,8 +25,9 @@ struct WalkArgs {
   std::string push;              // FORCE_N,DURATION_S,EVERY_S
   std::string push_dir = "0,1";  // x,y in the walk frame (forward, left)
   double seconds = 0.0;
-  double kt = 0.0;            // 0: default tracking stiffness
-  double torque_limit = 0.0;  // N m; 0: the default limits
+  double kt = 0.0;             // 0: the θ file's, else the default tracking stiffness
+  double heading_gain = -1.0;  // < 0: the θ file's, else the default (ControllerSettings)
+  double torque_limit = 0.0;   // N m; 0: the default limits
   bool json = false;
   std::string trace;  // CSV of every 30 Hz frame
 };
@@ -45,8 +47,21 @@ struct WalkSetup {
 WalkSetup make_walk_setup(const WalkArgs& args);
 
 // θ from a JSON file: `kw tune`'s output ({"theta": {...}}) or the named gains themselves; gains
-// not named keep their baseline value. Throws InputError naming the file.
-Theta read_theta_file(const std::string& path);
+// not named keep their baseline value. A θ belongs to the controller it was tuned under: `tune`
+// also writes "controller": {"kt", "heading_gain"}, which the commands that load it apply
+// (absent: the defaults). Throws InputError naming the file and field.
+struct ThetaFile {
+  Theta theta;
+  std::optional<double> kt;            // tracking stiffness Kt, 1/s²
+  std::optional<double> heading_gain;  // ControllerSettings::heading_gain
+};
+ThetaFile read_theta_file(const std::string& path);
+// The file's controller settings onto `rollout`, unless a command-line value overrides them
+// (kt > 0, heading_gain ≥ 0).
+void apply_controller(const ThetaFile& file, double kt, double heading_gain,
+                      RolloutOptions& rollout);
+// {"kt", "heading_gain"} of `rollout`, as `tune` writes them
+nlohmann::json controller_json(const RolloutOptions& rollout);
 
 // What the grid optimisation and the comparison simulate: character, model, base walk (a BVH
 // file; empty: the shipped base walk) and objective, and the identity a parameter table records.

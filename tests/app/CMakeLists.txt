@@ -28,10 +28,51 @@ set_tests_properties(cli.play_theta_file PROPERTIES PASS_REGULAR_EXPRESSION "\"c
 add_test(NAME cli.play_theta_and_baseline_is_an_error COMMAND kinectwalker play --input routine:wave --baseline
          --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_kstb.json)
 set_tests_properties(cli.play_theta_and_baseline_is_an_error PROPERTIES WILL_FAIL TRUE)
+# a θ file's controller settings (Kt, heading gain) go with it: walk and play apply them, the
+# command line overrides them, tune writes them; out-of-range or unknown settings are refused
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_stiff.json
+     "{\"theta\": {}, \"controller\": {\"kt\": 400, \"heading_gain\": 0.1}}")
+add_test(NAME cli.walk_applies_theta_controller COMMAND kinectwalker walk --seconds 0.5 --json
+         --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_stiff.json)
+set_tests_properties(cli.walk_applies_theta_controller PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":{\"heading_gain\":0\\.1,\"kt\":400\\.0}")
+add_test(NAME cli.walk_kt_overrides_theta_controller COMMAND kinectwalker walk --seconds 0.5 --json
+         --kt 200 --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_stiff.json)
+set_tests_properties(cli.walk_kt_overrides_theta_controller PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":{\"heading_gain\":0\\.1,\"kt\":200\\.0}")
+add_test(NAME cli.walk_default_controller COMMAND kinectwalker walk --seconds 0.5 --json)
+set_tests_properties(cli.walk_default_controller PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}")
+add_test(NAME cli.play_applies_theta_controller COMMAND kinectwalker play --input routine:wave --seconds 1
+         --fast --json --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_stiff.json)
+set_tests_properties(cli.play_applies_theta_controller PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller_settings\":{\"heading_gain\":0\\.1,\"kt\":400\\.0}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_kt.json "{\"theta\": {}, \"controller\": {\"kt\": -5}}")
+add_test(NAME cli.theta_bad_kt_is_refused COMMAND kinectwalker walk --seconds 0.5
+         --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_kt.json)
+set_tests_properties(cli.theta_bad_kt_is_refused PROPERTIES PASS_REGULAR_EXPRESSION
+  "theta_bad_kt.json.*controller.kt is outside")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_key.json "{\"theta\": {}, \"controller\": {\"Kt\": 400}}")
+add_test(NAME cli.theta_unknown_controller_field_is_refused COMMAND kinectwalker play --input routine:wave
+         --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_key.json)
+set_tests_properties(cli.theta_unknown_controller_field_is_refused PROPERTIES PASS_REGULAR_EXPRESSION
+  "unknown controller field 'Kt'")
+# the shipped robust θ (Kt 400, heading goal; docs/walking.md) walks a reference 3 cm lower
+# through the whole 20 s evaluation and the wave performance without a fall (the baseline θ falls
+# at 3.8 s and 3 times)
+add_test(NAME cli.robust_theta_walks_a_lower_reference COMMAND kinectwalker walk --P 0,-0.03,0 --json
+         --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json)
+set_tests_properties(cli.robust_theta_walks_a_lower_reference PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"fall_time_s\":null,\"fell\":false,\"halves\"")
+add_test(NAME cli.robust_theta_plays_wave_without_falls COMMAND kinectwalker play --fast --json
+         --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json)
+set_tests_properties(cli.robust_theta_plays_wave_without_falls PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"falls\":0,")
 # tune --also: θ scored on extra modulated references (1 generation of 0.5 s halves)
 add_test(NAME cli.tune_also_references COMMAND kinectwalker tune --also "0,-0.005,0;0,0,0.005" --iterations 1
          --threads 2 --half-seconds 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
-set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION "\"references\":3")
+set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"references\":3")
 add_test(NAME cli.play_bad_file_is_an_error COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/tests/data/broken/nan_value.bvh --fast)
 set_tests_properties(cli.play_bad_file_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.convert_csv_to_rec COMMAND kinectwalker convert ${PROJECT_SOURCE_DIR}/data/performances/squat.csv ${CMAKE_CURRENT_BINARY_DIR}/squat.rec)
