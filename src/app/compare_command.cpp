@@ -24,6 +24,7 @@ struct CompareArgs {
   std::string test_set = "full";  // full: 5×5×9 + the paper's two examples; quick: 2×2×3 + 2
   double half_seconds = 10.0;     // the evaluation's halves (10 s: the paper's 20 s)
   std::string reference;          // base walk; empty: the shipped one
+  std::string baseline_theta;     // θ file for the baseline side; empty: the baseline θ
 };
 
 // n values evenly spaced over [lo, hi], both ends included
@@ -83,6 +84,12 @@ void run_compare(const CompareArgs& a) {
   const GridWorld world = make_grid_world(a.reference, a.half_seconds);
   const ObjectiveProblem& problem = world.problem;
   const ParamTable table = read_param_table_for(a.params, problem.skeleton);
+  // each side under the controller its θ belongs to: the table's settings, the θ file's
+  ObjectiveOptions table_objective = problem.objective, baseline_objective = problem.objective;
+  apply_controller(table_controller(table, a.params), 0.0, -1.0, table_objective.rollout);
+  ThetaFile baseline_file{baseline_theta(), {}};
+  if (!a.baseline_theta.empty()) baseline_file = read_theta_file(a.baseline_theta);
+  apply_controller(baseline_file.controller, 0.0, -1.0, baseline_objective.rollout);
   const std::vector<ModulationParams> set = test_set(a.test_set);
   const int threads = resolve_thread_count(a.threads);
   const int n = static_cast<int>(set.size());
@@ -99,9 +106,9 @@ void run_compare(const CompareArgs& a) {
   parallel_for(2 * n, threads, [&](int task) {
     const int i = task / 2;
     const bool with_table = task % 2 == 1;
-    const ObjectiveResult r =
-        evaluate_objective(problem.skeleton, problem.model.get(), *refs[i],
-                           with_table ? blended[i] : baseline_theta(), problem.objective);
+    const ObjectiveResult r = evaluate_objective(problem.skeleton, problem.model.get(), *refs[i],
+                                                 with_table ? blended[i] : baseline_file.theta,
+                                                 with_table ? table_objective : baseline_objective);
     Outcome o{r.E, r.fell(), 0.0};
     for (const RolloutResult& h : r.halves) o.walked_s += h.seconds;
     (with_table ? parameterized : baseline)[i] = o;
@@ -123,17 +130,21 @@ void run_compare(const CompareArgs& a) {
     std::printf("success rate: baseline %.1f %%, parameterized %.1f %% over %d points\n",
                 100 * b.success_rate, 100 * p.success_rate, n);
   }
-  const nlohmann::json j = {{"params", a.params},
-                            {"test_set", a.test_set},
-                            {"points", n},
-                            {"evaluation_s", 2 * a.half_seconds},
-                            {"baseline_success_rate", b.success_rate},
-                            {"parameterized_success_rate", p.success_rate},
-                            {"baseline_mean_walked_s", b.mean_walked_s},
-                            {"parameterized_mean_walked_s", p.mean_walked_s},
-                            {"baseline_mean_E", b.mean_E},
-                            {"parameterized_mean_E", p.mean_E},
-                            {"per_point", per_point}};
+  const nlohmann::json j = {
+      {"params", a.params},
+      {"baseline", a.baseline_theta.empty() ? "baseline θ" : a.baseline_theta},
+      {"parameterized_controller", controller_json(table_objective.rollout)},
+      {"baseline_controller", controller_json(baseline_objective.rollout)},
+      {"test_set", a.test_set},
+      {"points", n},
+      {"evaluation_s", 2 * a.half_seconds},
+      {"baseline_success_rate", b.success_rate},
+      {"parameterized_success_rate", p.success_rate},
+      {"baseline_mean_walked_s", b.mean_walked_s},
+      {"parameterized_mean_walked_s", p.mean_walked_s},
+      {"baseline_mean_E", b.mean_E},
+      {"parameterized_mean_E", p.mean_E},
+      {"per_point", per_point}};
   std::cout << j.dump() << "\n";
 }
 
@@ -151,6 +162,8 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--half-seconds", args->half_seconds,
                   "seconds per half of the evaluation (default 10: the 20 s evaluation)");
   cmd->add_option("--reference", args->reference, "base walk, BVH (default data/base_walk.bvh)");
+  cmd->add_option("--baseline-theta", args->baseline_theta,
+                  "θ file for the baseline side, with its controller (default: the baseline θ)");
   cmd->callback([args] { run_compare(*args); });
 }
 

@@ -26,7 +26,9 @@ struct OptimizeArgs {
   bool resume = false;
   int threads = 0;  // 0: all cores (per rank under MPI)
   unsigned long long seed = 1;
-  std::string reference;  // base walk BVH; empty: the shipped one
+  std::string reference;       // base walk BVH; empty: the shipped one
+  double kt = 0.0;             // > 0: the tracking stiffness θ is optimised under
+  double heading_gain = -1.0;  // ≥ 0: the controller's heading gain
 };
 
 GridSettings settings_for(const OptimizeArgs& a) {
@@ -38,6 +40,8 @@ GridSettings settings_for(const OptimizeArgs& a) {
   else
     throw InputError("--grid", 0, "expected paper or smoke, got '" + a.grid + "'");
   s.seed = a.seed;
+  if (a.kt > 0) s.kt = a.kt;
+  if (a.heading_gain >= 0) s.heading_gain = a.heading_gain;
   return s;
 }
 
@@ -141,7 +145,8 @@ void drive(const OptimizeArgs& a, const GridSettings& settings, const GridWorld&
 
 void run_optimize(const OptimizeArgs& a) {
   const GridSettings settings = settings_for(a);
-  const GridWorld world = make_grid_world(a.reference, settings.half_seconds);
+  const GridWorld world =
+      make_grid_world(a.reference, settings.half_seconds, {settings.kt, settings.heading_gain});
   ThreadedEvaluator local(world.problem, a.threads);
   if (!launched_by_mpi()) {
     drive(a, settings, world, local, local.threads(), 1);
@@ -176,6 +181,10 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "evaluation threads per process (default: all)");
   cmd->add_option("--seed", args->seed, "random seed (default 1)");
   cmd->add_option("--reference", args->reference, "base walk, BVH (default data/base_walk.bvh)");
+  cmd->add_option("--kt", args->kt,
+                  "tracking stiffness Kt the table is optimised under, 1/s² (default 120)");
+  cmd->add_option("--heading-gain", args->heading_gain,
+                  "the controller's heading gain the table is optimised under (default 0)");
   cmd->callback([args] { run_optimize(*args); });
 }
 

@@ -17,8 +17,8 @@ namespace kw::app {
 
 void add_performances_command(CLI::App& app) {
   auto out = std::make_shared<std::string>(std::string(KW_DATA_DIR) + "/performances");
-  auto* cmd = app.add_subcommand(
-      "performances", "write the project's own performances as Kinect v2 recordings");
+  auto* cmd = app.add_subcommand("performances",
+                                 "write the project's own performances as Kinect v2 recordings");
   cmd->add_option("--out", *out, "folder to write (default: data/performances)");
   cmd->callback([out] {
     const Skeleton sk = make_character();

@@ -151,11 +151,14 @@ void run_play(const PlayArgs& a) {
     // the θ with the controller settings it was tuned under
     const ThetaFile file = read_theta_file(a.theta);
     theta = ThetaSource(file.theta);
-    apply_controller(file, 0.0, -1.0, options.rollout);
+    apply_controller(file.controller, 0.0, -1.0, options.rollout);
   }
-  if (!a.params.empty())
-    theta =
-        ThetaSource(std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton)));
+  if (!a.params.empty()) {
+    // the table with the controller it was optimised under
+    auto table = std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton));
+    apply_controller(table_controller(*table, a.params), 0.0, -1.0, options.rollout);
+    theta = ThetaSource(table);
+  }
   options.copy = parse_copy(a.copy);
   GameWorld world = make_game_world(skeleton, walk, theta, a.game, a.seed, options);
 

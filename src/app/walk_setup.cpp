@@ -45,49 +45,59 @@ std::string format_number(double v) {
 
 }  // namespace
 
+ControllerChoice controller_from_json(const nlohmann::json& c, const std::string& source,
+                                      const std::string& where, bool only_these) {
+  if (!c.is_object()) throw InputError(source, 0, "\"" + where + "\" is not an object");
+  // each setting: a finite number in its range
+  const auto number = [&](const char* name, double lo, double hi) -> std::optional<double> {
+    if (!c.contains(name)) return std::nullopt;
+    const std::string field = where + "." + name;
+    if (!c[name].is_number()) throw InputError(source, 0, field + " is not a number");
+    const double v = c[name].get<double>();
+    if (!(v >= lo && v <= hi))
+      throw InputError(
+          source, 0, field + " is outside [" + format_number(lo) + ", " + format_number(hi) + "]");
+    return v;
+  };
+  ControllerChoice choice;
+  choice.kt = number("kt", 1.0, 1e4);
+  choice.heading_gain = number("heading_gain", 0.0, 10.0);
+  if (only_these)
+    for (const auto& [key, value] : c.items())
+      if (key != "kt" && key != "heading_gain")
+        throw InputError(source, 0, "unknown " + where + " field '" + key + "'");
+  return choice;
+}
+
+void apply_controller(const ControllerChoice& choice, double kt, double heading_gain,
+                      RolloutOptions& rollout) {
+  if (kt > 0)
+    rollout.gains = TrackingGains::critically_damped(kt);
+  else if (choice.kt)
+    rollout.gains = TrackingGains::critically_damped(*choice.kt);
+  if (heading_gain >= 0)
+    rollout.controller.heading_gain = heading_gain;
+  else if (choice.heading_gain)
+    rollout.controller.heading_gain = *choice.heading_gain;
+}
+
+nlohmann::json controller_json(const RolloutOptions& rollout) {
+  return {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
+}
+
 ThetaFile read_theta_file(const std::string& path) {
   const std::string text = read_text_file(path, 1 << 20);
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) throw InputError(path, 0, "not valid JSON");
   ThetaFile f;
   f.theta = theta_from_json(j.is_object() && j.contains("theta") ? j["theta"] : j, path);
-  if (!j.is_object() || !j.contains("controller")) return f;
-  const nlohmann::json& c = j["controller"];
-  if (!c.is_object()) throw InputError(path, 0, "\"controller\" is not an object");
-  // each setting: a finite number in its range
-  const auto number = [&](const char* name, double lo, double hi) -> std::optional<double> {
-    if (!c.contains(name)) return std::nullopt;
-    if (!c[name].is_number())
-      throw InputError(path, 0, std::string("controller.") + name + " is not a number");
-    const double v = c[name].get<double>();
-    if (!(v >= lo && v <= hi))
-      throw InputError(path, 0,
-                       std::string("controller.") + name + " is outside [" + format_number(lo) +
-                           ", " + format_number(hi) + "]");
-    return v;
-  };
-  f.kt = number("kt", 1.0, 1e4);
-  f.heading_gain = number("heading_gain", 0.0, 10.0);
-  for (const auto& [key, value] : c.items())
-    if (key != "kt" && key != "heading_gain")
-      throw InputError(path, 0, "unknown controller field '" + key + "'");
+  if (j.is_object() && j.contains("controller"))
+    f.controller = controller_from_json(j["controller"], path, "controller", true);
   return f;
 }
 
-void apply_controller(const ThetaFile& file, double kt, double heading_gain,
-                      RolloutOptions& rollout) {
-  if (kt > 0)
-    rollout.gains = TrackingGains::critically_damped(kt);
-  else if (file.kt)
-    rollout.gains = TrackingGains::critically_damped(*file.kt);
-  if (heading_gain >= 0)
-    rollout.controller.heading_gain = heading_gain;
-  else if (file.heading_gain)
-    rollout.controller.heading_gain = *file.heading_gain;
-}
-
-nlohmann::json controller_json(const RolloutOptions& rollout) {
-  return {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
+ControllerChoice table_controller(const ParamTable& table, const std::string& path) {
+  return controller_from_json(table.settings, path, "settings", false);
 }
 
 WalkSetup make_walk_setup(const WalkArgs& a) {
@@ -103,12 +113,14 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   ReferenceMotion ref(w.skeleton, base);
   w.reference = std::make_shared<const ReferenceMotion>(a.mirror ? ref.mirrored(w.skeleton) : ref);
   w.theta = baseline_theta();
-  ThetaFile file{w.theta, std::nullopt, std::nullopt};
+  ThetaFile file{w.theta, {}};
   if (!a.theta_file.empty()) file = read_theta_file(a.theta_file);
   w.theta = file.theta;
   if (!a.params.empty()) {
     if (!a.theta_file.empty()) throw InputError("--params", 0, "give either --params or --theta");
-    w.theta = blend_theta(read_param_table_for(a.params, w.skeleton), w.p);
+    const ParamTable table = read_param_table_for(a.params, w.skeleton);
+    w.theta = blend_theta(table, w.p);
+    file.controller = table_controller(table, a.params);
   }
   if (!a.push.empty()) {
     const std::vector<double> d = parse_number_list(a.push_dir, 2, "--push-dir", "x,y");
@@ -117,7 +129,7 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   }
   if (a.torque_limit > 0)
     w.rollout.hybrid.ball_torque_limit = w.rollout.hybrid.hinge_torque_limit = a.torque_limit;
-  apply_controller(file, a.kt, a.heading_gain, w.rollout);
+  apply_controller(file.controller, a.kt, a.heading_gain, w.rollout);
   if (!a.trace.empty()) {
     auto out = std::make_shared<std::ofstream>(a.trace);
     if (!*out) throw InputError(a.trace, 0, "cannot write the trace");
@@ -157,8 +169,10 @@ std::string motion_bytes(const Motion& m) {
 
 }  // namespace
 
-GridWorld make_grid_world(const std::string& reference, double half_seconds) {
+GridWorld make_grid_world(const std::string& reference, double half_seconds,
+                          const ControllerChoice& controller) {
   GridWorld g;
+  apply_controller(controller, 0.0, -1.0, g.problem.objective.rollout);
   g.problem.skeleton = make_character();
   std::string warning;
   g.problem.model = load_model(make_mjcf(g.problem.skeleton), &warning);

@@ -46,22 +46,34 @@ struct WalkSetup {
 
 WalkSetup make_walk_setup(const WalkArgs& args);
 
-// θ from a JSON file: `kw tune`'s output ({"theta": {...}}) or the named gains themselves; gains
-// not named keep their baseline value. A θ belongs to the controller it was tuned under: `tune`
-// also writes "controller": {"kt", "heading_gain"}, which the commands that load it apply
-// (absent: the defaults). Throws InputError naming the file and field.
-struct ThetaFile {
-  Theta theta;
-  std::optional<double> kt;            // tracking stiffness Kt, 1/s²
-  std::optional<double> heading_gain;  // ControllerSettings::heading_gain
+// The controller a θ belongs to besides its ten gains (docs/walking.md): the tracking stiffness
+// Kt and ControllerSettings::heading_gain; absent ones mean the defaults.
+struct ControllerChoice {
+  std::optional<double> kt;  // 1/s²
+  std::optional<double> heading_gain;
 };
-ThetaFile read_theta_file(const std::string& path);
-// The file's controller settings onto `rollout`, unless a command-line value overrides them
-// (kt > 0, heading_gain ≥ 0).
-void apply_controller(const ThetaFile& file, double kt, double heading_gain,
+// Reads "kt" and "heading_gain" from `object` (each a finite number in range); with
+// `only_these`, any other field is refused. Throws InputError naming `source` and `where`.
+ControllerChoice controller_from_json(const nlohmann::json& object, const std::string& source,
+                                      const std::string& where, bool only_these);
+// The choice onto `rollout`, unless a command-line value overrides it (kt > 0, heading_gain ≥ 0).
+void apply_controller(const ControllerChoice& choice, double kt, double heading_gain,
                       RolloutOptions& rollout);
 // {"kt", "heading_gain"} of `rollout`, as `tune` writes them
 nlohmann::json controller_json(const RolloutOptions& rollout);
+
+// θ from a JSON file: `kw tune`'s output ({"theta": {...}}) or the named gains themselves; gains
+// not named keep their baseline value. A θ belongs to the controller it was tuned under: `tune`
+// also writes "controller": {"kt", "heading_gain"}, which the commands that load it apply.
+// Throws InputError naming the file and field.
+struct ThetaFile {
+  Theta theta;
+  ControllerChoice controller;
+};
+ThetaFile read_theta_file(const std::string& path);
+
+// The controller a parameter table was optimised under (its settings' kt and heading_gain).
+ControllerChoice table_controller(const ParamTable& table, const std::string& path);
 
 // What the grid optimisation and the comparison simulate: character, model, base walk (a BVH
 // file; empty: the shipped base walk) and objective, and the identity a parameter table records.
@@ -70,7 +82,8 @@ struct GridWorld {
   TableIdentity identity;
 };
 
-GridWorld make_grid_world(const std::string& reference, double half_seconds);
+GridWorld make_grid_world(const std::string& reference, double half_seconds,
+                          const ControllerChoice& controller = {});
 
 // The table at `path`, refused unless it belongs to `skeleton` and has a successful point.
 ParamTable read_param_table_for(const std::string& path, const Skeleton& skeleton);

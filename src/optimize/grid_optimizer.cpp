@@ -77,7 +77,18 @@ nlohmann::json to_json(const GridSettings& s) {
           {"theta_lower", s.theta_lower},
           {"theta_upper", s.theta_upper},
           {"evaluate_initial_mean", s.evaluate_initial_mean},
-          {"seed", s.seed}};
+          {"seed", s.seed},
+          {"kt", s.kt},
+          {"heading_gain", s.heading_gain}};
+}
+
+nlohmann::json with_default_controller(nlohmann::json settings) {
+  const GridSettings defaults;
+  if (settings.is_object()) {
+    if (!settings.contains("kt")) settings["kt"] = defaults.kt;
+    if (!settings.contains("heading_gain")) settings["heading_gain"] = defaults.heading_gain;
+  }
+  return settings;
 }
 
 GridOptimizer::GridOptimizer(GridSettings settings, TableIdentity identity)
@@ -242,7 +253,7 @@ GridOptimizer GridOptimizer::from_checkpoint(const nlohmann::json& j, const std:
   verify_checksum(j, source);
   const jf::Where top{source, ""};
   // the checkpoint must come from the same run: settings (grid, seed, …) and character/base walk
-  const nlohmann::json& saved_settings = jf::member(j, top, "settings");
+  const nlohmann::json saved_settings = with_default_controller(jf::member(j, top, "settings"));
   if (saved_settings != to_json(settings))
     jf::fail(top / "settings",
              "the checkpoint was made with other settings: " + saved_settings.dump() +

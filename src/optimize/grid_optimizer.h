@@ -38,15 +38,19 @@ struct GridSettings {
   // not in the paper: a stage whose best E is still above failure_E (every θ tried fell) after
   // this many generations is failed early, so a hopeless stage costs a fifth of 200 (0: never)
   int give_up_iterations = 40;
-  double success_E = 2000.0;   // stop a stage as soon as its best E is below this (paper §5)
-  double failure_E = 3000.0;   // a best E above this is a failure: scale P and retry (paper §5)
-  double scale = 0.8;          // P ← P·scale per retry (paper §4.2)
-  int max_stages = 8;          // stages 0 … max_stages − 1 (0.8^7 ≈ 0.21 of the requested P)
-  int k1 = 4;                  // neighbours of the initial mean (paper §6: 4)
-  double theta_lower = 0.0;    // box bounds of every gain (each acts in its documented sign)
+  double success_E = 2000.0;  // stop a stage as soon as its best E is below this (paper §5)
+  double failure_E = 3000.0;  // a best E above this is a failure: scale P and retry (paper §5)
+  double scale = 0.8;         // P ← P·scale per retry (paper §4.2)
+  int max_stages = 8;         // stages 0 … max_stages − 1 (0.8^7 ≈ 0.21 of the requested P)
+  int k1 = 4;                 // neighbours of the initial mean (paper §6: 4)
+  double theta_lower = 0.0;   // box bounds of every gain (each acts in its documented sign)
   double theta_upper = 3.0;
   bool evaluate_initial_mean = true;  // evaluate the start θ with the first generation
   std::uint64_t seed = 1;             // seeds every stage's CMA-ES
+  // the controller θ is optimised under (docs/walking.md): tracking stiffness Kt and the heading
+  // gain; a checkpoint or table without them was made under these defaults
+  double kt = default_tracking_gains().kt;
+  double heading_gain = ControllerSettings{}.heading_gain;
 };
 
 // The paper's set-up: 45 points, 10 s halves, λ = 24, 200 iterations, E < 2000 / > 3000.
@@ -55,6 +59,9 @@ GridSettings paper_grid_settings();
 GridSettings smoke_grid_settings();
 
 nlohmann::json to_json(const GridSettings& settings);
+// Saved settings (a checkpoint's or a table's) with the fields added since version 1 filled in
+// with the defaults they were made under, so that they compare with to_json().
+nlohmann::json with_default_controller(nlohmann::json settings);
 
 // One generation's outcome, for progress lines.
 struct GenerationReport {

@@ -86,6 +86,21 @@ nlohmann::json without_seconds(nlohmann::json j) {
 }
 
 // Every point once, nearest the origin first; unreachable points scaled by 0.8 until reachable.
+// Settings saved before the controller fields existed (version 1 checkpoints and tables) were
+// made under the default controller: they compare equal to today's defaults, not to others.
+TEST(GridOptimizer, SavedSettingsWithoutControllerMeanTheDefaults) {
+  GridSettings s = smoke_grid_settings();
+  nlohmann::json old = to_json(s);
+  old.erase("kt");
+  old.erase("heading_gain");
+  EXPECT_EQ(with_default_controller(old), to_json(s));
+  s.kt = 400.0;
+  EXPECT_NE(with_default_controller(old), to_json(s));
+  // fields that are there stay as saved
+  nlohmann::json stiff = to_json(s);
+  EXPECT_EQ(with_default_controller(stiff)["kt"], 400.0);
+}
+
 TEST(GridOptimizer, SchedulesEveryPointAndScalesFailedOnes) {
   SyntheticEvaluator e;
   GridOptimizer g(test_settings(), test_identity());

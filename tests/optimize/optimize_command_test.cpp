@@ -141,6 +141,33 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
   EXPECT_THAT(again.output, HasSubstr("pass --resume"));
 }
 
+// A grid optimised under another controller setting (--kt, --heading-gain) records it in the
+// table's settings; walk, compare and a resume use it, a resume under another one is refused.
+TEST(OptimizeCommand, TableRecordsTheControllerItWasOptimisedUnder) {
+  const fs::path dir = test_dir("controller");
+  const std::string args = optimize_args(dir, 2) + " --kt 300 --heading-gain 0.05";
+  const CommandRun r = run(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string table = (dir / "table.json").string();
+  const ParamTable t = read_param_table(table);
+  EXPECT_EQ(t.settings["kt"], 300.0);
+  EXPECT_EQ(t.settings["heading_gain"], 0.05);
+  const CommandRun walk =
+      run(std::string(KW_BINARY) + " walk --params " + table + " --seconds 0.5 --json");
+  ASSERT_EQ(walk.status, 0) << walk.output;
+  EXPECT_THAT(walk.output, HasSubstr("\"controller\":{\"heading_gain\":0.05,\"kt\":300.0}"));
+  const CommandRun compare = run(std::string(KW_BINARY) + " compare --params " + table +
+                                 " --test-set quick --half-seconds 0.3 --threads 2 --json");
+  ASSERT_EQ(compare.status, 0) << compare.output;
+  nlohmann::json c = nlohmann::json::parse(compare.output.substr(compare.output.find('{')));
+  EXPECT_EQ(c["parameterized_controller"]["kt"], 300.0);
+  EXPECT_EQ(c["baseline_controller"]["kt"], 120.0);  // the baseline θ under its own controller
+  // the run's checkpoint does not resume under the default controller
+  const CommandRun other = run(optimize_args(dir, 2) + " --resume");
+  EXPECT_NE(other.status, 0);
+  EXPECT_THAT(other.output, HasSubstr("other settings"));
+}
+
 // kill -9 mid-run, then --resume: the same table as the uninterrupted run, and the resumed run
 // picks up at the last checkpointed generation.
 TEST(OptimizeCommand, ResumeAfterKillNineReproducesTheTable) {
