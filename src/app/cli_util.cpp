@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/number_list.h"
+#include "core/text_split.h"
 #include "motion/retarget.h"
 #include "reference/base_walk.h"
 
@@ -17,6 +18,14 @@ ModulationParams parse_p(const std::string& text) {
   for (double x : v)
     if (std::abs(x) > 1.0) throw InputError("--P", 0, "each component must be within [-1, 1] m");
   return {v[0], v[1], v[2]};
+}
+
+std::vector<ModulationParams> parse_offsets(const std::string& text) {
+  std::vector<ModulationParams> out;
+  if (text.empty()) return out;
+  for (const std::string_view offset : split_fields(text, ';'))
+    out.push_back(parse_p(std::string(offset)));
+  return out;
 }
 
 std::string default_base_walk_path() {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "motion/motion.h"
 #include "reference/modulated_reference.h"
@@ -10,6 +11,9 @@ namespace kw::app {
 
 // "x,y,z" -> P; throws InputError naming the option on anything else
 ModulationParams parse_p(const std::string& text);
+
+// "x,y,z;x,y,z;..." -> offsets of P (empty text: none); throws InputError like parse_p
+std::vector<ModulationParams> parse_offsets(const std::string& text);
 
 // The shipped base walk (data/base_walk.bvh), or the walk synthesised anew if the file is absent.
 std::string default_base_walk_path();

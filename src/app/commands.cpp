@@ -10,6 +10,7 @@ void add_commands(CLI::App& app) {
   add_render_command(app);
   add_tune_command(app);
   add_optimize_command(app);
+  add_refine_command(app);
   add_compare_command(app);
   add_convert_command(app);
   add_play_command(app);

@@ -14,6 +14,7 @@ void add_walk_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
+void add_refine_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_play_command(CLI::App& app);

@@ -36,15 +36,6 @@ struct TuneArgs {
   double half_seconds = 10.0;  // the evaluation's halves (10 s: the paper's 20 s)
 };
 
-// "x,y,z;x,y,z;..." -> offsets
-std::vector<ModulationParams> parse_offsets(const std::string& text) {
-  std::vector<ModulationParams> out;
-  if (text.empty()) return out;
-  for (const std::string_view offset : split_fields(text, ';'))
-    out.push_back(parse_p(std::string(offset)));
-  return out;
-}
-
 void run_tune(const TuneArgs& a) {
   const WalkSetup w = make_walk_setup(a.walk);
   ObjectiveOptions objective;

@@ -26,15 +26,6 @@ double finite_E(double e) {
   return std::isfinite(e) ? e : kWorstE;
 }
 
-// splitmix64: decorrelated seeds for each (point, stage) from the run's seed
-std::uint64_t stage_seed(std::uint64_t seed, int position, int stage) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (1 + static_cast<std::uint64_t>(position) * 64 +
-                                                    static_cast<std::uint64_t>(stage));
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
 Theta theta_of(const Eigen::VectorXd& x) {
   std::array<double, Theta::kSize> v;
   for (int i = 0; i < Theta::kSize; ++i) v[i] = x[i];

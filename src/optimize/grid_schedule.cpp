@@ -23,6 +23,15 @@ std::vector<int> schedule_order(const GridDefinition& grid) {
   return order;
 }
 
+std::uint64_t stage_seed(std::uint64_t seed, int position, int stage) {
+  // splitmix64 of the run's seed and the (position, stage) pair
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (1 + static_cast<std::uint64_t>(position) * 64 +
+                                                    static_cast<std::uint64_t>(stage));
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
 ModulationParams stage_point(const ModulationParams& requested, double scale, int stage) {
   const double f = std::pow(scale, stage);
   return {requested.x * f, requested.y * f, requested.z * f};

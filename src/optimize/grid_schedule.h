@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "params/param_table.h"
@@ -17,6 +18,10 @@ GridDefinition smoke_grid();
 // Grid indices sorted by the distance of their point from the origin P⁰ = 0, nearest first; equal
 // distances keep grid order, so the schedule is the same everywhere.
 std::vector<int> schedule_order(const GridDefinition& grid);
+
+// A CMA-ES seed for stage `stage` of the point at `position`, decorrelated from every other
+// (position, stage) of a run with `seed` (splitmix64).
+std::uint64_t stage_seed(std::uint64_t seed, int position, int stage);
 
 // P scaled toward the origin for stage s of the retry search: P·scale^s.
 ModulationParams stage_point(const ModulationParams& requested, double scale, int stage);

@@ -38,9 +38,12 @@ Theta theta_field(const nlohmann::json& j, const jf::Where& where) {
 }  // namespace
 
 nlohmann::json to_json(const PointAttempt& a) {
-  return {{"stage", a.stage},     {"P", jf::to_json(a.P)},      {"E", a.E},
-          {"success", a.success}, {"iterations", a.iterations}, {"evaluations", a.evaluations},
-          {"seconds", a.seconds}};
+  nlohmann::json j = {
+      {"stage", a.stage},     {"P", jf::to_json(a.P)},      {"E", a.E},
+      {"success", a.success}, {"iterations", a.iterations}, {"evaluations", a.evaluations},
+      {"seconds", a.seconds}};
+  if (a.robustness_pass) j["robustness_pass"] = true;
+  return j;
 }
 
 PointAttempt point_attempt_from_json(const nlohmann::json& j, const std::string& source,
@@ -55,6 +58,8 @@ PointAttempt point_attempt_from_json(const nlohmann::json& j, const std::string&
       static_cast<int>(jf::integer(jf::member(j, w, "iterations"), w / "iterations", 0, 1 << 30));
   a.evaluations = jf::integer(jf::member(j, w, "evaluations"), w / "evaluations", 0, 1L << 50);
   a.seconds = jf::finite_number(jf::member(j, w, "seconds"), w / "seconds");
+  if (j.contains("robustness_pass"))
+    a.robustness_pass = jf::boolean(j["robustness_pass"], w / "robustness_pass");
   return a;
 }
 

@@ -69,6 +69,9 @@ struct PointAttempt {
   int iterations = 0;    // CMA-ES generations
   long evaluations = 0;  // objective evaluations (20 s rollouts)
   double seconds = 0.0;  // wall time
+  // the robustness pass's re-optimisation at the last stage's P (optimize/robustness_pass.h),
+  // not a stage of the grid search; JSON "robustness_pass": true, absent otherwise
+  bool robustness_pass = false;
 };
 
 nlohmann::json to_json(const PointAttempt& attempt);
@@ -85,9 +88,11 @@ struct TablePoint {
   double E = 0.0;                // its E
   bool success = false;          // E ≤ the failure threshold; only successful points are blended
   int stage = 0;                 // the last stage tried (0: the requested P)
-  int iterations = 0;            // CMA-ES generations, all stages together
-  long evaluations = 0;          // objective evaluations, all stages together
-  double seconds = 0.0;          // wall time, all stages together
+  // the grid search's CMA-ES generations, objective evaluations and wall time, all stages
+  // together (a robustness pass's are in its attempt)
+  int iterations = 0;
+  long evaluations = 0;
+  double seconds = 0.0;
   std::vector<PointAttempt> attempts;  // one per stage, in order
 };
 

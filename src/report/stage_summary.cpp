@@ -14,6 +14,7 @@ RunSummary summarise_run(const ParamTable& table) {
     s.evaluations += p.evaluations;
     s.hours += p.seconds / 3600.0;
     for (const PointAttempt& a : p.attempts) {
+      if (a.robustness_pass) continue;  // not a stage of the grid search
       if (a.stage >= static_cast<int>(s.stages.size())) {
         s.stages.resize(a.stage + 1);
         iterations.resize(a.stage + 1);

@@ -26,6 +26,7 @@ namespace kw {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 fs::path test_dir(const std::string& name) {
@@ -210,6 +211,83 @@ TEST(OptimizeCommand, ResumeAfterKillNineReproducesTheTable) {
   // nothing checkpointed is redone: it starts right after the saved generation
   EXPECT_THAT(resumed.output, HasSubstr("(" + std::to_string(saved) + " generations"));
   EXPECT_EQ(comparable_table(dir / "table.json"), comparable_table(ref / "table.json"));
+}
+
+// `refine` (the robustness pass, app/refine_command.cpp) on the smoke table: every point done
+// nearest first with its record, θ* kept or replaced; kill -9 after the first point, then
+// --resume: the uninterrupted pass's table; no overwrite without --resume, no second pass.
+TEST(OptimizeCommand, RefineRecordsThePassAndResumesAfterKillNine) {
+  const fs::path dir = test_dir("refine");
+  ASSERT_EQ(run(optimize_args(dir, 2)).status, 0);
+  const std::string table = (dir / "table.json").string();
+  const auto refine_args = [&](const std::string& out) {
+    return std::string(KW_BINARY) + " refine --params " + table + " --out " + (dir / out).string() +
+           " --iterations 1 --threads 2";
+  };
+  const CommandRun whole = run(refine_args("whole.json"));
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  EXPECT_THAT(whole.output, HasSubstr("point 1/3 (grid 1, P=(0.000, 0.000, 0.000)) iteration 1/1"));
+  EXPECT_THAT(whole.output, HasSubstr("\"points_refined\":3"));
+  const ParamTable source = read_param_table(table);
+  const ParamTable refined = read_param_table((dir / "whole.json").string());
+  const nlohmann::json& pass = refined.settings["robustness_pass"];
+  ASSERT_EQ(pass["points"].size(), 3u);
+  EXPECT_EQ(pass["points"][0]["grid_index"], 1);  // the origin first
+  EXPECT_EQ(pass["settings"]["iterations"], 1);
+  ASSERT_EQ(refined.points.size(), source.points.size());
+  for (size_t i = 0; i < pass["points"].size(); ++i) {
+    const nlohmann::json& r = pass["points"][i];
+    EXPECT_LE(r["E_robust_after"].get<double>(), r["E_robust_before"].get<double>());
+    // (1 generation of 24 + θ*) on 4 references, plus the check at P of a replacement
+    EXPECT_EQ(r["evaluations"], 25 * 4 + (r["replaced"].get<bool>() ? 1 : 0));
+    for (size_t k = 0; k < source.points.size(); ++k)
+      if (source.points[k].grid_index == r["grid_index"] && !r["replaced"].get<bool>())
+        EXPECT_EQ(refined.points[k].theta.to_array(), source.points[k].theta.to_array());
+  }
+  // not over an existing pass without --resume, and not a pass over a refined table
+  const CommandRun again = run(refine_args("whole.json"));
+  EXPECT_NE(again.status, 0);
+  EXPECT_THAT(again.output, HasSubstr("pass --resume"));
+  const CommandRun twice =
+      run(std::string(KW_BINARY) + " refine --params " + (dir / "whole.json").string() + " --out " +
+          (dir / "twice.json").string());
+  EXPECT_NE(twice.status, 0);
+  EXPECT_THAT(twice.output, HasSubstr("robustness pass already"));
+
+  // kill -9 once the first point is written, then resume
+  const fs::path killed = dir / "killed.json";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c",
+            ("exec " + refine_args("killed.json") + " >/dev/null 2>&1").c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  size_t points_done = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline && points_done < 1) {
+    try {
+      if (fs::exists(killed))
+        points_done =
+            read_param_table(killed.string()).settings["robustness_pass"]["points"].size();
+    } catch (const std::exception&) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the pass ended before it was killed";
+  const CommandRun resumed = run(refine_args("killed.json") + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_THAT(resumed.output, HasSubstr("point(s) done"));
+  EXPECT_THAT(resumed.output, Not(HasSubstr("point 1/3 (grid 1")));  // the first is not redone
+  EXPECT_EQ(comparable_table(killed), comparable_table(dir / "whole.json"));
+  // another setting does not resume it
+  const CommandRun other = run(refine_args("killed.json") + " --resume --seed 2");
+  EXPECT_NE(other.status, 0);
+  EXPECT_THAT(other.output, HasSubstr("other settings"));
 }
 
 // the generations saved in `checkpoint` (0 if it does not exist or cannot be read yet)

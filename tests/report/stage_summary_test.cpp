@@ -45,6 +45,19 @@ TEST(StageSummary, CountsEachStageOfEveryPoint) {
   EXPECT_EQ(s.evaluations, evaluations);
 }
 
+// A robustness pass's attempt (optimize/robustness_pass.h) is not a stage of the grid search.
+TEST(StageSummary, RobustnessPassAttemptsAreNotStages) {
+  ParamTable t = table_with_retries();
+  PointAttempt pass{2, {}, 400.0, true, 25, 2401, 500.0};
+  pass.robustness_pass = true;
+  t.points[0].attempts.push_back(pass);
+  const RunSummary s = summarise_run(t);
+  ASSERT_EQ(s.stages.size(), 3u);
+  EXPECT_EQ(s.stages[2].points, 1);
+  EXPECT_EQ(s.stages[2].evaluations, 241);
+  EXPECT_EQ(summarise_run(table_with_retries()).evaluations, s.evaluations);
+}
+
 TEST(StageSummary, MarkdownHasOneRowPerStageAndTheTotal) {
   const std::string md = stage_table_markdown(summarise_run(table_with_retries()));
   EXPECT_NE(md.find("| initial points | 2 / 4 |"), std::string::npos) << md;
