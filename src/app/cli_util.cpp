@@ -33,7 +33,7 @@ std::string default_base_walk_path() {
 }
 
 std::string default_param_table_path() {
-  return std::string(KW_DATA_DIR) + "/params/paper_grid.json";
+  return std::string(KW_DATA_DIR) + "/params/paper_grid_robust.json";
 }
 
 Motion load_base_walk(const Skeleton& skeleton, const std::string& path) {

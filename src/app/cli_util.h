@@ -17,7 +17,8 @@ std::vector<ModulationParams> parse_offsets(const std::string& text);
 
 // The shipped base walk (data/base_walk.bvh), or the walk synthesised anew if the file is absent.
 std::string default_base_walk_path();
-// the shipped parameter table of the paper grid run (docs/optimization.md)
+// the shipped parameter table the demo plays with: the paper grid run after its robustness pass
+// (docs/optimization.md)
 std::string default_param_table_path();
 Motion load_base_walk(const Skeleton& skeleton, const std::string& path = "");
 

@@ -85,7 +85,7 @@ set_tests_properties(cli.play_serves_states PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.demo_prints_the_viewer_url
          COMMAND kinectwalker demo --fast --seconds 2 --serve 127.0.0.1:0)
 set_tests_properties(cli.demo_prints_the_viewer_url PROPERTIES PASS_REGULAR_EXPRESSION
-  "base walk .*from [^)]*data/params/paper_grid\\.json\\).*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
+  "base walk .*from [^)]*data/params/paper_grid_robust\\.json\\).*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
 add_test(NAME cli.unknown_routine_is_an_error COMMAND kinectwalker play --input routine:nope)
 set_tests_properties(cli.unknown_routine_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.render_performance
