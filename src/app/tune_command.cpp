@@ -15,7 +15,6 @@
 #include "app/walk_setup.h"
 #include "core/error.h"
 #include "core/file_io.h"
-#include "core/text_split.h"
 #include "optimize/cmaes.h"
 #include "optimize/parallel_evaluation.h"
 #include "rollout/objective.h"
@@ -72,12 +71,8 @@ void run_tune(const TuneArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   while (!cma.done()) {
     const std::vector<Eigen::VectorXd>& xs = cma.ask();
-    const std::vector<double> fitness =
-        evaluate_in_parallel(static_cast<int>(xs.size()), threads, [&](int i) {
-          std::array<double, Theta::kSize> v;
-          for (int j = 0; j < Theta::kSize; ++j) v[j] = xs[i][j];
-          return score(Theta::from_array(v));
-        });
+    const std::vector<double> fitness = evaluate_in_parallel(
+        static_cast<int>(xs.size()), threads, [&](int i) { return score(theta_of(xs[i])); });
     cma.tell(fitness);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -87,13 +82,11 @@ void run_tune(const TuneArgs& a) {
         cma.iteration(), cma.best_fitness(), *std::min_element(fitness.begin(), fitness.end()),
         cma.sigma(), cma.evaluations() / elapsed);
   }
-  std::array<double, Theta::kSize> best;
-  for (int j = 0; j < Theta::kSize; ++j) best[j] = cma.best_x()[j];
   // CMA-ES samples around its start but never evaluates it: a start better than every sample is
   // the answer
   const double start_E = score(w.theta);
   const bool kept_start = start_E <= cma.best_fitness();
-  const Theta theta = kept_start ? w.theta : Theta::from_array(best);
+  const Theta theta = kept_start ? w.theta : theta_of(cma.best_x());
   const ObjectiveResult r =
       evaluate_objective(w.skeleton, w.model.get(), *w.reference, theta, objective);
   nlohmann::json j = {{"format", "kinectwalker-theta"},

@@ -11,6 +11,12 @@ ReferenceMotion reference_for(const Skeleton& skeleton, const Motion& base_walk,
   return ReferenceMotion(skeleton, modulate_reference(skeleton, base_walk, p).motion);
 }
 
+Theta theta_of(const Eigen::VectorXd& x) {
+  std::array<double, Theta::kSize> v;
+  for (int i = 0; i < Theta::kSize; ++i) v[i] = x[i];
+  return Theta::from_array(v);
+}
+
 ThreadedEvaluator::ThreadedEvaluator(const ObjectiveProblem& problem, int threads)
     : problem_(problem), threads_(resolve_thread_count(threads)) {}
 

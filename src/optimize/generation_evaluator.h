@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "reference/modulated_reference.h"
 #include "reference/reference_motion.h"
 #include "rollout/objective.h"
@@ -28,6 +30,9 @@ struct ObjectiveProblem {
 // itself at P = 0 (as `walk --P 0,0,0` does).
 ReferenceMotion reference_for(const Skeleton& skeleton, const Motion& base_walk,
                               const ModulationParams& p);
+
+// The θ a CMA-ES candidate (or mean) stands for: its ten coordinates in Theta's order.
+Theta theta_of(const Eigen::VectorXd& x);
 
 class GenerationEvaluator {
  public:

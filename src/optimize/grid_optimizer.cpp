@@ -26,12 +26,6 @@ double finite_E(double e) {
   return std::isfinite(e) ? e : kWorstE;
 }
 
-Theta theta_of(const Eigen::VectorXd& x) {
-  std::array<double, Theta::kSize> v;
-  for (int i = 0; i < Theta::kSize; ++i) v[i] = x[i];
-  return Theta::from_array(v);
-}
-
 nlohmann::json array_json(const std::array<double, Theta::kSize>& v) {
   return nlohmann::json(std::vector<double>(v.begin(), v.end()));
 }

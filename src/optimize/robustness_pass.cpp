@@ -18,12 +18,6 @@ namespace {
 // a sum that is not finite (a diverged rollout is a fall, so it should not happen) ranks last
 constexpr double kWorstE = 1e12;
 
-Theta theta_of(const Eigen::VectorXd& x) {
-  std::array<double, Theta::kSize> v;
-  for (int i = 0; i < Theta::kSize; ++i) v[i] = x[i];
-  return Theta::from_array(v);
-}
-
 }  // namespace
 
 nlohmann::json to_json(const RobustnessSettings& s) {
