@@ -3,6 +3,7 @@
 //                   [--json]
 // Simulates the walking controller; without --seconds it runs the 20 s objective evaluation
 // (reference + mirror, DESIGN §8).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -15,7 +16,8 @@
 namespace kw::app {
 namespace {
 
-nlohmann::json half_json(const RolloutResult& r) {
+nlohmann::json half_json(const RolloutResult& r, double weight_n) {
+  const double steps = std::max<long>(1, r.physics_steps);
   return {{"fell", r.fell},
           {"fall_time_s", r.fell ? nlohmann::json(r.fall_time_s) : nlohmann::json(nullptr)},
           {"fall_reason", r.fall_reason},
@@ -25,11 +27,15 @@ nlohmann::json half_json(const RolloutResult& r) {
           {"E_track", r.track_error},
           {"torque_limit_hits", r.torque_limit_hits},
           {"peak_torque_nm", r.peak_torque},
+          {"peak_floor_force_bw", r.peak_floor_force / weight_n},
+          {"airborne_share", r.airborne_steps / steps},
           {"wall_s", r.wall_s}};
 }
 
 void run_walk(const WalkArgs& a) {
-  const WalkSetup w = make_walk_setup(a);
+  WalkSetup w = make_walk_setup(a);
+  w.rollout.measure_floor_force = true;
+  const double weight_n = mj_getTotalmass(w.model.get()) * 9.81;
   nlohmann::json j;
   double wall = 0.0, simulated = 0.0;
   long steps = 0;
@@ -37,7 +43,7 @@ void run_walk(const WalkArgs& a) {
     RolloutOptions o = w.rollout;
     o.seconds = a.seconds;
     const RolloutResult r = run_rollout(w.skeleton, w.model.get(), w.reference, w.theta, o);
-    j = half_json(r);
+    j = half_json(r, weight_n);
     j["E_track"] = r.track_error;
     wall = r.wall_s;
     simulated = r.seconds;
@@ -61,7 +67,9 @@ void run_walk(const WalkArgs& a) {
          {"E_track", r.E_track},
          {"E_param", r.E_param},
          {"torque_limit_hits", r.halves[0].torque_limit_hits + r.halves[1].torque_limit_hits},
-         {"halves", {half_json(r.halves[0]), half_json(r.halves[1])}}};
+         {"peak_floor_force_bw",
+          std::max(r.halves[0].peak_floor_force, r.halves[1].peak_floor_force) / weight_n},
+         {"halves", {half_json(r.halves[0], weight_n), half_json(r.halves[1], weight_n)}}};
     for (const RolloutResult& h : r.halves) {
       wall += h.wall_s;
       simulated += h.seconds;

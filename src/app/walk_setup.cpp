@@ -31,6 +31,11 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "swing-hip turn toward the start heading, per rad of yaw error (default: the θ "
                   "file's, else 0)");
   cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 2000)");
+  cmd->add_option("--controller", a.controller,
+                  "legacy (today's default) or mended (the feed-forward mends of docs/walking.md); "
+                  "default: the θ file's, else legacy");
+  cmd->add_flag("--zero-feedback", a.zero_feedback,
+                "every feedback gain zero: the reference tracked open loop");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller)");
 }
@@ -62,15 +67,24 @@ ControllerChoice controller_from_json(const nlohmann::json& c, const std::string
   ControllerChoice choice;
   choice.kt = number("kt", 1.0, 1e4);
   choice.heading_gain = number("heading_gain", 0.0, 10.0);
+  if (c.contains("feedforward_mended")) {
+    if (!c["feedforward_mended"].is_boolean())
+      throw InputError(source, 0, where + ".feedforward_mended is not true or false");
+    choice.mended = c["feedforward_mended"].get<bool>();
+  }
   if (only_these)
     for (const auto& [key, value] : c.items())
-      if (key != "kt" && key != "heading_gain")
+      if (key != "kt" && key != "heading_gain" && key != "feedforward_mended")
         throw InputError(source, 0, "unknown " + where + " field '" + key + "'");
   return choice;
 }
 
 void apply_controller(const ControllerChoice& choice, double kt, double heading_gain,
-                      RolloutOptions& rollout) {
+                      RolloutOptions& rollout, const std::string& controller) {
+  if (!controller.empty() && controller != "legacy" && controller != "mended")
+    throw InputError("--controller", 0, "'" + controller + "' is neither legacy nor mended");
+  const bool mended = controller.empty() ? choice.mended.value_or(false) : controller == "mended";
+  rollout.controller.mends = mended ? FeedforwardMends::all() : FeedforwardMends{};
   if (kt > 0)
     rollout.gains = TrackingGains::critically_damped(kt);
   else if (choice.kt)
@@ -82,7 +96,10 @@ void apply_controller(const ControllerChoice& choice, double kt, double heading_
 }
 
 nlohmann::json controller_json(const RolloutOptions& rollout) {
-  return {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
+  nlohmann::json j = {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
+  // only a mended controller says so, so legacy θ files and tables stay byte for byte the same
+  if (rollout.controller.mends.any()) j["feedforward_mended"] = true;
+  return j;
 }
 
 ThetaFile read_theta_file(const std::string& path) {
@@ -129,7 +146,8 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   }
   if (a.torque_limit > 0)
     w.rollout.hybrid.ball_torque_limit = w.rollout.hybrid.hinge_torque_limit = a.torque_limit;
-  apply_controller(file.controller, a.kt, a.heading_gain, w.rollout);
+  apply_controller(file.controller, a.kt, a.heading_gain, w.rollout, a.controller);
+  if (a.zero_feedback) w.theta = Theta::from_array({});
   if (!a.trace.empty()) {
     auto out = std::make_shared<std::ofstream>(a.trace);
     if (!*out) throw InputError(a.trace, 0, "cannot write the trace");

@@ -28,6 +28,8 @@ struct WalkArgs {
   double kt = 0.0;             // 0: the θ file's, else the default tracking stiffness
   double heading_gain = -1.0;  // < 0: the θ file's, else the default (ControllerSettings)
   double torque_limit = 0.0;   // N m; 0: the default limits
+  std::string controller;      // "legacy" or "mended" (FeedforwardMends); empty: the θ file's
+  bool zero_feedback = false;  // every feedback gain of θ zero (the open-loop tracking)
   bool json = false;
   std::string trace;  // CSV of every 30 Hz frame
 };
@@ -51,15 +53,18 @@ WalkSetup make_walk_setup(const WalkArgs& args);
 struct ControllerChoice {
   std::optional<double> kt;  // 1/s²
   std::optional<double> heading_gain;
+  std::optional<bool> mended;  // FeedforwardMends::all() or none ("feedforward_mended")
 };
-// Reads "kt" and "heading_gain" from `object` (each a finite number in range); with
-// `only_these`, any other field is refused. Throws InputError naming `source` and `where`.
+// Reads "kt", "heading_gain" and "feedforward_mended" from `object` (each a finite number in
+// range); with `only_these`, any other field is refused. Throws InputError naming `source` and
+// `where`.
 ControllerChoice controller_from_json(const nlohmann::json& object, const std::string& source,
                                       const std::string& where, bool only_these);
-// The choice onto `rollout`, unless a command-line value overrides it (kt > 0, heading_gain ≥ 0).
+// The choice onto `rollout`, unless a command-line value overrides it (kt > 0, heading_gain ≥ 0,
+// controller "legacy" or "mended"; anything else is refused).
 void apply_controller(const ControllerChoice& choice, double kt, double heading_gain,
-                      RolloutOptions& rollout);
-// {"kt", "heading_gain"} of `rollout`, as `tune` writes them
+                      RolloutOptions& rollout, const std::string& controller = "");
+// {"kt", "heading_gain", "feedforward_mended"} of `rollout`, as `tune` writes them
 nlohmann::json controller_json(const RolloutOptions& rollout);
 
 // θ from a JSON file: `kw tune`'s output ({"theta": {...}}) or the named gains themselves; gains

@@ -85,6 +85,42 @@ Pose WalkingController::extended_pose(int n) const {
   return p;
 }
 
+Pose WalkingController::timeline_frame(int k) const {
+  if (k >= 0 || !settings_.mends.first_frame_rates) return reference_->frame(k);
+  return extrapolate_before(reference_->frame(0), reference_->frame(1), reference_->frame(2));
+}
+
+void WalkingController::update_feedforward() {
+  Feedforward& ff = feedforward_;
+  const FeedforwardMends& m = settings_.mends;
+  if (m.extension_rates) {
+    // the controller's own timeline: an extended step continues as extended_pose, whose frame 0
+    // is the step's last reference frame; the live edit applies to all three
+    ff.prev = extended_ > 0 ? extended_pose(extended_ - 1) : timeline_frame(frame_ - 1);
+    ff.cur = reference_now_;
+    ff.next = extended_ > 0 ? extended_pose(extended_ + 1) : reference_->frame(frame_ + 1);
+    if (edit_) {
+      edit_(ff.prev);
+      edit_(ff.next);
+    }
+  } else {
+    // legacy: the unedited reference around the frame counter, frozen during an extension
+    ff.prev = timeline_frame(frame_ - 1);
+    ff.cur = reference_->frame(frame_);
+    ff.next = reference_->frame(frame_ + 1);
+  }
+  ff.weight.assign(skeleton_.size(), 1.0);
+  const int swing = swing_side(step_.type);
+  if (m.stance_foot_weight) {
+    // rule 1: a stance foot's target is slerp(simulated, reference, g) (both in double support)
+    const double g = phase_g(status_.phase);
+    if (swing >= 0)
+      ff.weight[kLegs[swing == 0 ? 1 : 0].foot] = g;
+    else
+      for (const Leg& leg : kLegs) ff.weight[leg.foot] = g;
+  }
+}
+
 Pose WalkingController::stitched(const Pose& base, double t) const {
   Pose p = base;
   const double fade = 1.0 - phase_h(t);
@@ -124,6 +160,7 @@ const Pose& WalkingController::update(const SimulatedFrame& sim, const Theta& th
   status_.reference_frame = frame_;
   status_.timing_offset = timing_offset_;
   status_.extended_frames = extended_;
+  update_feedforward();
   fresh_ = false;
   if (extended_ == 0) ++frame_;
   return target_;
@@ -157,11 +194,23 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const double turn = std::clamp(settings_.heading_gain * yaw_error, -settings_.heading_max_turn,
                                  settings_.heading_max_turn);
 
-  // feedback signals (DESIGN §5): v, v_d root velocities; d, d_d root minus stance ankle
-  // (at the reference's first frame, the forward difference)
-  const Pose ref_a = reference_->frame(std::max(0, frame_ - 1));
-  const Pose ref_b = frame_ > 0 ? reference_now_ : reference_->frame(1);
-  const Vec3 v_d = horizontal(ref_b.root_position - ref_a.root_position) * fps;
+  // feedback signals (DESIGN §5): v, v_d root velocities; d, d_d root minus stance ankle.
+  // v_d over the last frame like v: legacy, the forward difference at the reference's first frame
+  // and the frame counter's predecessor in an extension (n frames back after n extended frames);
+  // mended, the frame before on the controller's own timeline
+  Vec3 v_d;
+  if (settings_.mends.extension_rates || settings_.mends.first_frame_rates) {
+    const Pose before = extended_ > 0 && settings_.mends.extension_rates
+                            ? extended_pose(extended_ - 1)
+                            : timeline_frame(frame_ - 1);
+    const Pose& now =
+        frame_ > 0 || settings_.mends.first_frame_rates ? reference_now_ : reference_->frame(1);
+    v_d = horizontal(now.root_position - before.root_position) * fps;
+  } else {
+    const Pose ref_a = reference_->frame(std::max(0, frame_ - 1));
+    const Pose ref_b = frame_ > 0 ? reference_now_ : reference_->frame(1);
+    v_d = horizontal(ref_b.root_position - ref_a.root_position) * fps;
+  }
   const int stance = swing == 0 ? 1 : 0;  // STOP: measure against the right foot
   const Leg& st = kLegs[stance];
   const Vec3 d_d = horizontal(ref.positions[kPelvis] - ref.positions[st.foot]);

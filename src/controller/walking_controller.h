@@ -18,7 +18,34 @@
 
 namespace kw {
 
+// Mends of defects in how the tracked motion is fed forward (docs/walking.md, "The feed-forward
+// mended"). Each is off in the legacy controller, whose θ and tables were tuned with the defects;
+// mended_controller_settings() turns them all on. Each has a test that fails without it.
+struct FeedforwardMends {
+  // the reference before its first frame is extrapolated quadratically from frames 0..2, so the
+  // first frame's rates are second-order one-sided differences (a one-sided difference gave half
+  // the rate and a spurious acceleration), and the start velocity is the same rate
+  bool first_frame_rates = false;
+  // rule 1 aims the stance foot at slerp(simulated, reference, g): its ankle gets g of the
+  // reference's feed-forward rates (the reference flattening the foot after heel strike drove
+  // the already flat simulated foot past flat into the floor)
+  bool stance_foot_weight = false;
+  // a step being extended feeds forward its own continuation (constant joint rates, the stance
+  // leg held) and its own velocity, not the next step's frozen loading frame; v_d in an extension
+  // is one frame's displacement, not n frames' (it came out n times too large)
+  bool extension_rates = false;
+  // the start pose is moved vertically so the lowest sole corner is on the floor (the CMU walk
+  // started 15.5 mm inside it)
+  bool start_on_floor = false;
+
+  static FeedforwardMends all() { return {true, true, true, true}; }
+  bool any() const {
+    return first_frame_rates || stance_foot_weight || extension_rates || start_on_floor;
+  }
+};
+
 struct ControllerSettings {
+  FeedforwardMends mends;            // legacy: none
   double touchdown_phase = 0.7;      // a swing may end at touchdown once t exceeds this
   int max_extension_frames = 15;     // a step extended this long (0.5 s) ends anyway
   double push_off_gain = 0.0;        // K_stp_pos, rad per m (rule 5; off in the baseline)
@@ -35,6 +62,20 @@ struct ControllerSettings {
   // gain from 0.05 up makes the 20 s evaluation fall at 4.7 s (docs/walking.md), so it is off
   double heading_gain = 0.0;
   double heading_max_turn = 0.2;
+};
+
+// The legacy controller with every feed-forward mend on.
+inline ControllerSettings mended_controller_settings() {
+  ControllerSettings s;
+  s.mends = FeedforwardMends::all();
+  return s;
+}
+
+// What the joint tracking feeds forward around the frame being tracked (rates by differences of
+// prev, cur and next; sim/joint_tracking.h), and how much of it each body gets.
+struct Feedforward {
+  Pose prev, cur, next;
+  std::vector<double> weight;  // per skeleton body, 0..1
 };
 
 // The controller's state after an update, for logs, objectives and viewers.
@@ -75,11 +116,17 @@ class WalkingController {
   const Pose& reference_pose() const { return reference_now_; }
   const Pose& target_pose() const { return target_; }
   const ControllerStatus& status() const { return status_; }
+  // the feed-forward of the frame last tracked; its prev is also what v_d and E_track's reference
+  // velocity are measured against
+  const Feedforward& feedforward() const { return feedforward_; }
+  const ControllerSettings& settings() const { return settings_; }
   const ReferenceMotion& reference() const { return *reference_; }
 
  private:
   void begin_step(int frame);
   Pose extended_pose(int frames_past_end) const;
+  Pose timeline_frame(int k) const;  // the reference at k, extrapolated before frame 0 if mended
+  void update_feedforward();
   Pose stitched(const Pose& base, double t) const;
   void apply_feedback(Pose& target, const SimulatedFrame& sim, const Theta& theta, double t);
 
@@ -100,6 +147,7 @@ class WalkingController {
   bool have_heading_goal_ = false;
   std::function<void(Pose&)> edit_;
   Pose reference_now_, target_;
+  Feedforward feedforward_;
   ControllerStatus status_;
 };
 

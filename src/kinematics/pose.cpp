@@ -42,4 +42,32 @@ Pose interpolate(const Pose& a, const Pose& b, double t) {
   return p;
 }
 
+namespace {
+
+// log(from⁻¹ to) as a rotation vector in from's frame
+Vec3 local_log(const Quat& from, const Quat& to) {
+  const Eigen::AngleAxisd aa((from.conjugate() * to).normalized());
+  const double angle = aa.angle() > kPi ? aa.angle() - 2.0 * kPi : aa.angle();
+  return angle * aa.axis();
+}
+
+Quat local_exp(const Vec3& w) {
+  const double a = w.norm();
+  return a < 1e-12 ? Quat::Identity() : Quat(Eigen::AngleAxisd(a, w / a));
+}
+
+}  // namespace
+
+Pose extrapolate_before(const Pose& p0, const Pose& p1, const Pose& p2) {
+  Pose p;
+  p.root_position = 3.0 * p0.root_position - 3.0 * p1.root_position + p2.root_position;
+  p.rotations.resize(p0.rotations.size());
+  for (size_t i = 0; i < p0.rotations.size(); ++i) {
+    const Vec3 a = local_log(p0.rotations[i], p1.rotations[i]);
+    const Vec3 b = local_log(p1.rotations[i], p2.rotations[i]);
+    p.rotations[i] = (p0.rotations[i] * local_exp(-(2.0 * a - b))).normalized();
+  }
+  return p;
+}
+
 }  // namespace kw

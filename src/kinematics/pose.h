@@ -31,4 +31,10 @@ void project_to_hinges(const Skeleton& skeleton, Pose& pose);
 // Interpolation: root position linear, rotations by slerp (shortest path), 0 <= t <= 1.
 Pose interpolate(const Pose& a, const Pose& b, double t);
 
+// The pose one frame before p0 on the quadratic through p0, p1, p2 (equally spaced frames): root
+// 3p0 − 3p1 + p2; each rotation q0 · Exp(−(2a − b)) with
+// a = log(q0⁻¹ q1), b = log(q1⁻¹ q2) (local frames). Central differences at p0 through it are the
+// second-order one-sided differences: ω = (3a − b) / 2Δt, ω̇ = (b − a) / Δt².
+Pose extrapolate_before(const Pose& p0, const Pose& p1, const Pose& p2);
+
 }  // namespace kw

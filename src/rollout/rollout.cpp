@@ -26,6 +26,8 @@ RolloutResult run_rollout(const Skeleton& sk, const mjModel* model,
     result.track_error += f.track_error;
     result.torque_limit_hits += f.torque_limit_hits;
     result.peak_torque = std::max(result.peak_torque, f.peak_torque);
+    result.peak_floor_force = std::max(result.peak_floor_force, f.peak_floor_force);
+    result.airborne_steps += f.airborne_steps;
     result.max_newton_iterations = std::max(result.max_newton_iterations, f.newton_iterations);
     result.physics_steps += std::lround(1.0 / (fps * model->opt.timestep));
     if (o.record_every_frames > 0 && k % o.record_every_frames == 0)

@@ -26,8 +26,9 @@ struct RolloutOptions {
   HybridDynamicsOptions hybrid = default_hybrid_dynamics_options();
   FallOptions fall = default_fall_options();
   TrackingErrorWeights weights;
-  PushSchedule push;            // none by default
-  int record_every_frames = 0;  // keep qpos every this many 30 Hz frames (0: none)
+  PushSchedule push;                 // none by default
+  int record_every_frames = 0;       // keep qpos every this many 30 Hz frames (0: none)
+  bool measure_floor_force = false;  // the feet's floor force and flight in every physics step
   // called after every 30 Hz frame with the simulation and the controller (logs, viewers)
   std::function<void(const Simulation&, const WalkingController&)> on_frame;
 };
@@ -44,6 +45,10 @@ struct RolloutResult {
   long torque_limit_hits = 0;  // joint-steps whose torque was clamped
   int max_newton_iterations = 0;
   double peak_torque = 0.0;  // largest joint torque component applied, N m
+  // with measure_floor_force: the largest normal floor force on the feet, N, and the physics
+  // steps with neither foot on the floor
+  double peak_floor_force = 0.0;
+  long airborne_steps = 0;
   double wall_s = 0.0;
   std::vector<std::vector<double>> qpos;  // recorded frames (record_every_frames)
 };

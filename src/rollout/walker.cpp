@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "character/character.h"
+#include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/heading.h"
 
@@ -24,21 +25,33 @@ Walker::Walker(const Skeleton& skeleton, const mjModel* model,
 }
 
 void Walker::reset(int start_frame, const Vec3* place, double yaw) {
+  const FeedforwardMends& mends = options_.controller.mends;
   Pose start = reference_->frame(start_frame);
   Pose next = reference_->frame(start_frame + 1);
+  // mended: the start velocity is the central difference about the start frame (the reference
+  // extrapolated before frame 0), legacy the forward difference
+  Pose before = start_frame > 0 ? reference_->frame(start_frame - 1)
+                                : extrapolate_before(start, next, reference_->frame(2));
   if (place) {
     // turn about the start pelvis, then move it horizontally onto `place`
     const Quat turn(Eigen::AngleAxisd(yaw, kUp));
     const Vec3 pivot = start.root_position;
-    for (Pose* p : {&start, &next}) {
+    for (Pose* p : {&start, &next, &before}) {
       p->root_position = pivot + turn * (p->root_position - pivot);
       p->rotations[kPelvis] = turn * p->rotations[kPelvis];
     }
     const Vec3 shift = horizontal(*place - start.root_position);
-    start.root_position += shift;
-    next.root_position += shift;
+    for (Pose* p : {&start, &next, &before}) p->root_position += shift;
   }
-  sim_.reset(start, &next, 1.0 / reference_->fps());
+  if (mends.start_on_floor) {
+    // the lowest sole corner exactly on the floor: neither in the air nor inside it
+    const double lift = -lowest_foot_point(skeleton_, forward_kinematics(skeleton_, start));
+    for (Pose* p : {&start, &next, &before}) p->root_position.z() += lift;
+  }
+  if (mends.first_frame_rates)
+    sim_.reset(start, before, next, 1.0 / reference_->fps());
+  else
+    sim_.reset(start, &next, 1.0 / reference_->fps());
   controller_.reset(start_frame);
   frame_ = 0;
   root_prev_ = sim_.root_position();
@@ -74,18 +87,26 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - control_start)
           .count();
   const int r = controller_.status().reference_frame;
-  const Vec3 reference_velocity = (controller_.reference_pose().root_position -
-                                   reference_->frame(std::max(0, r - 1)).root_position) *
-                                  fps;
-  out.track_error =
-      tracking_error(skeleton_, seen.pose, controller_.reference_pose(), seen.root_velocity,
-                     r > 0 ? reference_velocity : seen.root_velocity, options_.weights);
+  const Feedforward& ff = controller_.feedforward();
+  const bool mended_velocity =
+      options_.controller.mends.extension_rates || options_.controller.mends.first_frame_rates;
+  // E_track's reference velocity over the last frame: legacy from the frame counter's
+  // predecessor (none at frame 0), mended from the controller's own timeline
+  const Vec3 reference_velocity =
+      (controller_.reference_pose().root_position -
+       (mended_velocity ? ff.prev : reference_->frame(std::max(0, r - 1))).root_position) *
+      fps;
+  out.track_error = tracking_error(
+      skeleton_, seen.pose, controller_.reference_pose(), seen.root_velocity,
+      r > 0 || mended_velocity ? reference_velocity : seen.root_velocity, options_.weights);
 
-  // feedforward rates from the reference around the tracked frame (central differences); the
-  // feedback and stitching offsets change slowly by comparison
-  TrackingTarget tracking =
-      make_tracking_target(skeleton_, reference_->frame(std::max(0, r - 1)), reference_->frame(r),
-                           reference_->frame(r + 1), 1.0 / fps);
+  // feedforward rates of the tracked motion around this frame (central differences,
+  // controller.feedforward()); the feedback and stitching offsets change slowly by comparison
+  TrackingTarget tracking = make_tracking_target(skeleton_, ff.prev, ff.cur, ff.next, 1.0 / fps);
+  for (int b = 0; b < skeleton_.size(); ++b) {
+    tracking.angular_velocity[b] *= ff.weight[b];
+    tracking.angular_acceleration[b] *= ff.weight[b];
+  }
   const int substeps = static_cast<int>(std::lround(1.0 / (fps * model_->opt.timestep)));
   tracking.pose.rotations.resize(target.rotations.size());
   for (int s = 0; s < substeps; ++s) {
@@ -113,6 +134,11 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
     out.torque_limit_hits += step.torque_limit_hits;
     out.peak_torque = std::max(out.peak_torque, dynamics_.torques().cwiseAbs().maxCoeff());
     out.newton_iterations = std::max(out.newton_iterations, step.newton_iterations);
+    if (options_.measure_floor_force) {
+      const FootContact l = sim_.foot_contact(Side::kLeft), r = sim_.foot_contact(Side::kRight);
+      out.peak_floor_force = std::max(out.peak_floor_force, l.normal_force + r.normal_force);
+      if (!l.touching && !r.touching) ++out.airborne_steps;
+    }
     if (step_observer_) step_observer_(sim_);
   }
   ++frame_;

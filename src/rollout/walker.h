@@ -20,6 +20,10 @@ struct WalkerFrame {
   double peak_torque = 0.0;
   int newton_iterations = 0;
   double control_ms = 0.0;  // wall time of the controller's target pose (the live latency)
+  // with RolloutOptions::measure_floor_force: the largest floor force on the feet in any physics
+  // step (N, normal, both feet) and the physics steps with neither foot touching
+  double peak_floor_force = 0.0;
+  int airborne_steps = 0;
 };
 
 class Walker {

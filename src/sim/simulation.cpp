@@ -92,6 +92,24 @@ void Simulation::reset(const Pose& pose, const Pose* next, double dt) {
   mj_forward(m, d);
 }
 
+void Simulation::reset(const Pose& pose, const Pose& before, const Pose& after, double dt) {
+  const mjModel* m = model_;
+  mjData* d = data_.get();
+  mj_resetData(m, d);
+  std::vector<double> qpos_before = copy_of(d->qpos, m->nq);
+  std::vector<double> qpos_after = qpos_before;
+  pose_to_qpos(*skeleton_, map_, pose, d->qpos);
+  pose_to_qpos(*skeleton_, map_, before, qpos_before.data());
+  pose_to_qpos(*skeleton_, map_, after, qpos_after.data());
+  // both differences in qvel's conventions (see above); each ball joint's in the earlier
+  // pose's frame, which differs from `pose`'s by one frame's rotation (second order)
+  std::vector<double> v_before(m->nv), v_after(m->nv);
+  mj_differentiatePos(m, v_before.data(), dt, qpos_before.data(), d->qpos);
+  mj_differentiatePos(m, v_after.data(), dt, d->qpos, qpos_after.data());
+  for (int i = 0; i < m->nv; ++i) d->qvel[i] = 0.5 * (v_before[i] + v_after[i]);
+  mj_forward(m, d);
+}
+
 SimState Simulation::save() const {
   const mjModel* m = model_;
   const mjData* d = data_.get();

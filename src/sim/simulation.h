@@ -61,6 +61,9 @@ class Simulation {
   // root's frame, ball joints' angular velocity in the child frame, hinge rates; without it they
   // are zero. Then runs mj_forward, so every derived quantity belongs to `pose`.
   void reset(const Pose& pose, const Pose* next = nullptr, double dt = 1.0 / kPoseRateHz);
+  // The same with central-difference velocities about `pose`, from the poses `dt` before and
+  // after it: the mean of (pose − before) / dt and (after − pose) / dt.
+  void reset(const Pose& pose, const Pose& before, const Pose& after, double dt);
 
   // The whole dynamic state, and going back to one saved from a simulation of the same model.
   SimState save() const;

@@ -90,3 +90,25 @@ TEST(Pose, InterpolateHingesStaysOnTheAxis) {
 
 }  // namespace
 }  // namespace kw
+
+namespace kw {
+namespace {
+
+TEST(Pose, ExtrapolatesBeforeOnTheQuadratic) {
+  // a root on a parabola and a joint turning at a constantly increasing rate about one axis
+  const Vec3 axis = Vec3(1, 2, -0.5).normalized();
+  const auto at = [&](double t) {
+    Pose p;
+    p.root_position = Vec3(1.0 + 0.5 * t + 0.25 * t * t, -t, 0.9 + 0.1 * t * t);
+    p.rotations = {Quat::Identity(), Quat(Eigen::AngleAxisd(0.3 + 0.4 * t + 0.2 * t * t, axis))};
+    return p;
+  };
+  const Pose before = extrapolate_before(at(0), at(1), at(2));
+  const Pose expected = at(-1);
+  EXPECT_LT((before.root_position - expected.root_position).norm(), 1e-12);
+  EXPECT_LT(before.rotations[1].angularDistance(expected.rotations[1]), 1e-12);
+  EXPECT_LT(before.rotations[0].angularDistance(Quat::Identity()), 1e-12);
+}
+
+}  // namespace
+}  // namespace kw

@@ -1,0 +1,86 @@
+// The walker's start (rollout/walker.h) with and without the feed-forward mends.
+#include "rollout/walker.h"
+
+#include <gtest/gtest.h>
+
+#include "character/character.h"
+#include "character/mjcf.h"
+#include "kinematics/foot_geometry.h"
+#include "kinematics/forward_kinematics.h"
+#include "reference/base_walk.h"
+
+namespace kw {
+namespace {
+
+struct World {
+  Skeleton sk = make_character();
+  ModelPtr model = load_model(make_mjcf(sk));
+  Motion base = synthesize_base_walk(sk);
+};
+
+World& world() {
+  static World w;
+  return w;
+}
+
+// the base walk with its root `dz` higher in every frame
+std::shared_ptr<const ReferenceMotion> raised_walk(double dz) {
+  Motion m = world().base;
+  for (Pose& p : m.frames) p.root_position.z() += dz;
+  return std::make_shared<const ReferenceMotion>(world().sk, m);
+}
+
+RolloutOptions with_mends(const FeedforwardMends& mends) {
+  RolloutOptions o;
+  o.controller.mends = mends;
+  return o;
+}
+
+double start_height_of_lowest_sole_point(const RolloutOptions& o, double dz) {
+  World& w = world();
+  Walker walker(w.sk, w.model.get(), raised_walk(dz), o);
+  return lowest_foot_point(w.sk, forward_kinematics(w.sk, walker.simulation().pose()));
+}
+
+TEST(Walker, StartsWithTheLowestSoleCornerOnTheFloor) {
+  // legacy: a reference 3 cm up starts 3 cm in the air (the CMU walk started 15.5 mm inside)
+  const double legacy = start_height_of_lowest_sole_point({}, 0.03);
+  EXPECT_GT(legacy, 0.025);
+  FeedforwardMends m;
+  m.start_on_floor = true;
+  for (double dz : {0.03, -0.015, 0.0})
+    EXPECT_NEAR(start_height_of_lowest_sole_point(with_mends(m), dz), 0.0, 1e-9) << dz;
+}
+
+TEST(Walker, StartVelocityIsTheSecondOrderRate) {
+  World& w = world();
+  const auto ref = raised_walk(0.0);
+  const Vec3 p0 = ref->frame(0).root_position, p1 = ref->frame(1).root_position,
+             p2 = ref->frame(2).root_position;
+  const double fps = ref->fps();
+  const Vec3 second_order = (-3.0 * p0 + 4.0 * p1 - p2) * fps / 2.0;
+  const Vec3 forward = (p1 - p0) * fps;
+  ASSERT_GT((second_order - forward).norm(), 0.01);  // the two differ on this walk
+  Walker legacy(w.sk, w.model.get(), ref, {});
+  EXPECT_LT((legacy.simulation().root_linear_velocity() - forward).norm(), 1e-9);
+  FeedforwardMends m;
+  m.first_frame_rates = true;
+  Walker mended(w.sk, w.model.get(), ref, with_mends(m));
+  // (p1 − p(−1)) / 2Δt with p(−1) on the quadratic through p0..p2
+  EXPECT_LT((mended.simulation().root_linear_velocity() - second_order).norm(), 1e-9);
+}
+
+// With every mend off the walker is the legacy one: the same first frames bit for bit.
+TEST(Walker, LegacyStepsAreDeterministic) {
+  World& w = world();
+  const auto ref = raised_walk(0.0);
+  Walker a(w.sk, w.model.get(), ref, {}), b(w.sk, w.model.get(), ref, {});
+  for (int k = 0; k < 15; ++k) {
+    a.step(baseline_theta());
+    b.step(baseline_theta());
+  }
+  EXPECT_EQ(a.simulation().qpos(), b.simulation().qpos());
+}
+
+}  // namespace
+}  // namespace kw
