@@ -145,8 +145,8 @@ void drive(const OptimizeArgs& a, const GridSettings& settings, const GridWorld&
 
 void run_optimize(const OptimizeArgs& a) {
   const GridSettings settings = settings_for(a);
-  const GridWorld world =
-      make_grid_world(a.reference, settings.half_seconds, {settings.kt, settings.heading_gain});
+  const GridWorld world = make_grid_world(a.reference, settings.half_seconds,
+                                          {settings.kt, settings.heading_gain, std::nullopt});
   ThreadedEvaluator local(world.problem, a.threads);
   if (!launched_by_mpi()) {
     drive(a, settings, world, local, local.threads(), 1);

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/number_list.h"
+#include "core/text_split.h"
 #include "params/idw.h"
 
 #include <cmath>
@@ -32,8 +33,9 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "file's, else 0)");
   cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 2000)");
   cmd->add_option("--controller", a.controller,
-                  "legacy (today's default) or mended (the feed-forward mends of docs/walking.md); "
-                  "default: the θ file's, else legacy");
+                  "legacy (today's default), mended (every feed-forward mend of docs/walking.md) "
+                  "or a list of mends: first_frame_rates,stance_foot_weight,extension_rates,"
+                  "start_on_floor; default: the θ file's, else legacy");
   cmd->add_flag("--zero-feedback", a.zero_feedback,
                 "every feedback gain zero: the reference tracked open loop");
   cmd->add_option("--trace", a.trace,
@@ -79,12 +81,36 @@ ControllerChoice controller_from_json(const nlohmann::json& c, const std::string
   return choice;
 }
 
+FeedforwardMends parse_mends(const std::string& text) {
+  if (text == "legacy") return {};
+  if (text == "mended") return FeedforwardMends::all();
+  // a comma-separated list of single mends, to measure each alone
+  FeedforwardMends m;
+  for (const std::string_view name : split_fields(text, ',')) {
+    if (name == "first_frame_rates")
+      m.first_frame_rates = true;
+    else if (name == "stance_foot_weight")
+      m.stance_foot_weight = true;
+    else if (name == "extension_rates")
+      m.extension_rates = true;
+    else if (name == "start_on_floor")
+      m.start_on_floor = true;
+    else
+      throw InputError("--controller", 0,
+                       "'" + std::string(name) +
+                           "' is not legacy, mended or a mend (first_frame_rates, "
+                           "stance_foot_weight, extension_rates, start_on_floor)");
+  }
+  return m;
+}
+
 void apply_controller(const ControllerChoice& choice, double kt, double heading_gain,
                       RolloutOptions& rollout, const std::string& controller) {
-  if (!controller.empty() && controller != "legacy" && controller != "mended")
-    throw InputError("--controller", 0, "'" + controller + "' is neither legacy nor mended");
-  const bool mended = controller.empty() ? choice.mended.value_or(false) : controller == "mended";
-  rollout.controller.mends = mended ? FeedforwardMends::all() : FeedforwardMends{};
+  if (controller.empty())
+    rollout.controller.mends =
+        choice.mended.value_or(false) ? FeedforwardMends::all() : FeedforwardMends{};
+  else
+    rollout.controller.mends = parse_mends(controller);
   if (kt > 0)
     rollout.gains = TrackingGains::critically_damped(kt);
   else if (choice.kt)

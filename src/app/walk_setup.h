@@ -60,6 +60,10 @@ struct ControllerChoice {
 // `where`.
 ControllerChoice controller_from_json(const nlohmann::json& object, const std::string& source,
                                       const std::string& where, bool only_these);
+// "legacy" (none), "mended" (all) or a comma-separated list of FeedforwardMends' field names;
+// throws InputError naming the unknown one.
+FeedforwardMends parse_mends(const std::string& text);
+
 // The choice onto `rollout`, unless a command-line value overrides it (kt > 0, heading_gain ≥ 0,
 // controller "legacy" or "mended"; anything else is refused).
 void apply_controller(const ControllerChoice& choice, double kt, double heading_gain,
