@@ -192,8 +192,8 @@ void run_play(const PlayArgs& a) {
   std::unique_ptr<LiveSource> live_source;
   if (server) live_source = std::make_unique<LiveSource>(*server);  // the viewer may switch to live
 
-  // 0 ticks: no limit (a file ends by itself unless it loops)
-  const double seconds = a.seconds > 0.0 ? a.seconds : live ? 0.0 : file->duration_s();
+  // 0 ticks: no limit (live input and a looping file go on until Ctrl-C)
+  const double seconds = a.seconds > 0.0 ? a.seconds : live || a.loop ? 0.0 : file->duration_s();
   const long ticks = static_cast<long>(std::lround(seconds * kPoseRateHz));
   const auto period = std::chrono::microseconds(static_cast<long>(1e6 / kPoseRateHz));
   std::vector<PersonFrame> recorded;

@@ -101,3 +101,19 @@ add_test(NAME cli.render_play
          COMMAND kinectwalker render --play ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --seconds 1
                  --no-video --frames 2 --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/play.png)
 set_tests_properties(cli.render_play PROPERTIES PASS_REGULAR_EXPRESSION "wave.csv: 30 frames, [0-9]+ falls")
+# --loop without --seconds plays on past the file's end until stopped (here by SIGTERM after 8 s,
+# which ends the loop cleanly and prints the JSON; wave.csv is 315 frames)
+add_test(NAME cli.play_loop_goes_on COMMAND timeout -s TERM 8 $<TARGET_FILE:kinectwalker> play
+         --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --loop --fast --json)
+set_tests_properties(cli.play_loop_goes_on PROPERTIES PASS_REGULAR_EXPRESSION "\"frames\":[0-9][0-9][0-9][0-9]+")
+# the feed-forward mends (docs/walking.md): a mended controller says so in its JSON, a θ file
+# may name it, an unknown mend is refused
+add_test(NAME cli.walk_mended_controller COMMAND kinectwalker walk --seconds 0.5 --controller mended --json)
+set_tests_properties(cli.walk_mended_controller PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":{\"feedforward_mended\":true,\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"peak_floor_force_bw\"")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_mended.json "{\"theta\": {}, \"controller\": {\"feedforward_mended\": true}}")
+add_test(NAME cli.walk_applies_theta_mends COMMAND kinectwalker walk --seconds 0.5 --json
+         --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_mended.json)
+set_tests_properties(cli.walk_applies_theta_mends PROPERTIES PASS_REGULAR_EXPRESSION "\"feedforward_mended\":true")
+add_test(NAME cli.walk_unknown_mend_is_refused COMMAND kinectwalker walk --seconds 0.5 --controller start_on_moon)
+set_tests_properties(cli.walk_unknown_mend_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "'start_on_moon' is not legacy, mended or a mend")
