@@ -6,6 +6,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "character/character.h"
+#include "dynamics/reference_dynamics.h"
 #include "kinematics/mirror.h"
 #include "motion/retarget.h"
 #include "reference/reference_summary.h"
@@ -38,6 +39,9 @@ void run_reference(const ReferenceArgs& a) {
 
   const ReferenceSummary s = summarize_reference(sk, motion, &reference_base);
   nlohmann::json j = to_json(s);
+  // whether a body could produce it: the floor's force and centre of pressure by inverse dynamics
+  const ReferenceDynamics dyn = reference_dynamics(sk, motion);
+  j.update(to_json(dyn));
   j["source"] = a.input.empty() ? default_base_walk_path() : a.input;
   j["P"] = {p.x, p.y, p.z};
   j["mirror"] = a.mirror;
@@ -54,6 +58,13 @@ void run_reference(const ReferenceArgs& a) {
               j["source"].get<std::string>().c_str(), s.frames, s.fps, s.duration_s);
   std::printf("  speed %.2f m/s, cadence %.1f steps/min, %zu steps, worst foot slide %.3f m\n",
               s.speed_mps, s.cadence_spm, s.steps.size(), s.foot_slide_m);
+  std::printf(
+      "  dynamics: forward speed pelvis %.2f-%.2f m/s, CM %.2f-%.2f m/s; vertical force "
+      "%.2f-%.2f bw, horizontal up to %.2f g; COP outside the feet %.0f %% of frames; friction "
+      "needed %.2f\n",
+      dyn.pelvis_speed_min_mps, dyn.pelvis_speed_max_mps, dyn.cm_speed_min_mps,
+      dyn.cm_speed_max_mps, dyn.grf_vertical_min_bw, dyn.grf_vertical_max_bw,
+      dyn.grf_horizontal_max_g, 100.0 * dyn.cop_outside_share, dyn.friction_needed);
   std::printf("  knee flexion peak %.1f deg (loading %.1f deg)\n", s.knee_flexion_max_deg,
               s.knee_flexion_stance_max_deg);
   std::printf(

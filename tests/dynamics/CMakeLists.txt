@@ -1,0 +1,1 @@
+kw_add_test(dynamics_test DEPS kw_dynamics)
