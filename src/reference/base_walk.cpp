@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "character/character.h"
+#include "kinematics/center_of_mass.h"
+#include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/leg_ik.h"
 #include "reference/gait_curve.h"
@@ -80,6 +82,42 @@ Pose curve_pose(const Skeleton& sk, const GaitDef& gait, const Curves& c, double
 
 double wrap(double phase) {
   return phase - std::floor(phase);
+}
+
+// A periodic path as harmonics per cycle of `per` frames: (cos, sin) coefficients of harmonic h.
+using Harmonics = std::vector<std::array<Vec3, 2>>;
+
+Vec3 evaluate(const Harmonics& h, double k, int per) {
+  Vec3 r = Vec3::Zero();
+  for (size_t j = 0; j < h.size(); ++j) {
+    const double a = 2 * kPi * j * k / per;
+    r += std::cos(a) * h[j][0] + std::sin(a) * h[j][1];
+  }
+  return r;
+}
+
+// least-squares harmonics 0..n of one cycle sampled at frames 0..per-1 (n <= per / 2; with
+// n = per / 2 the harmonics interpolate the samples, the last one a cosine only)
+Harmonics fit_harmonics(const std::vector<Vec3>& samples, int n) {
+  const int per = static_cast<int>(samples.size());
+  n = std::min(n, per / 2);
+  Harmonics h(n + 1, {Vec3::Zero(), Vec3::Zero()});
+  for (int j = 0; j <= n; ++j)
+    for (int k = 0; k < per; ++k) {
+      const double a = 2 * kPi * j * k / per;
+      const double w = (j == 0 || 2 * j == per ? 1.0 : 2.0) / per;
+      h[j][0] += w * std::cos(a) * samples[k];
+      h[j][1] += w * std::sin(a) * samples[k];
+    }
+  return h;
+}
+
+// lowest point of a foot's box, m
+double lowest_corner(const Skeleton& sk, const Pose& p, int foot) {
+  double lowest = 1e9;
+  for (const Vec3& c : box_corners(sk, forward_kinematics(sk, p), foot))
+    lowest = std::min(lowest, c.z());
+  return lowest;
 }
 
 // Stance of one foot (heel strike at phase 0, toe-off at gait.toe_off) on a footprint: the
@@ -227,6 +265,11 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
       const double dz2 = reach * reach - to_target.squaredNorm();
       if (dz2 > 0) drop[k] = std::max(drop[k], hip.z() - (target.z() + std::sqrt(dz2)));
     }
+  // RootPath::kCentreOfMass: the solved root's change of the pinned path (a periodic correction
+  // and a longer stride); the swing foot's lift in mid-swing. Unused for kPinnedPivots.
+  Harmonics correction;
+  Vec3 extra_stride = Vec3::Zero();
+  double swing_lift = 0.0;
   const auto root = [&](double k) {
     double d = 0.0;
     const int w = gait.drop_smoothing_frames;
@@ -234,7 +277,9 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
       const int kk = ((static_cast<int>(std::lround(k)) + j) % per + per) % per;
       d = std::max(d, drop[kk] * (1.0 - std::abs(j) / (w + 1.0)));
     }
-    return Vec3(smooth_root(k) - (gait.root_drop + d) * kUp);
+    Vec3 r = smooth_root(k) - (gait.root_drop + d) * kUp;
+    if (!correction.empty()) r += evaluate(correction, k, per) + extra_stride * phase_of(k);
+    return r;
   };
   // footprint of leg i's stance struck at frame `strike`: its mean foot-flat ankle position
   const auto footprint = [&](int i, int strike) {
@@ -253,11 +298,17 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     return f;
   };
 
-  // (3) every frame: curves, smoothed root, feet placed by leg IK
-  Motion m;
-  m.fps = gait.fps;
-  const int n = gait.cycles * per + 1;
-  for (int k = 0; k < n; ++k) {
+  // the swing foot's lift: none at toe-off, all of it from the end of the lift fade to the start
+  // of the landing, none again at heel strike
+  const auto lift_window = [&](double ph) {
+    if (ph < gait.toe_off) return 0.0;
+    if (ph < gait.toe_off + gait.lift_fade) return smoothstep((ph - gait.toe_off) / gait.lift_fade);
+    if (ph < gait.landing) return 1.0;
+    return 1.0 - smoothstep((ph - gait.landing) / (1.0 - gait.landing));
+  };
+
+  // (3) a frame: curves, smoothed root, feet placed by leg IK
+  const auto frame_at = [&](int k) {
     Pose p = curve(k);
     p.root_position = root(k);
     for (int i = 0; i < 2; ++i) {
@@ -273,6 +324,11 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
         q.root_position = root(frame);
         return ankle_rel(q, i);
       };
+      // (kept apart so that without a lift the swing targets are the same numbers as ever)
+      const auto lifted = [&](Vec3 target) {
+        if (swing_lift > 0) target += swing_lift * lift_window(ph) * kUp;
+        return target;
+      };
       if (ph < gait.toe_off) {
         solve_leg_ik(sk, p, leg, stance[i].ankle(ph, footprint(i, strike)),
                      stance[i].foot_orientation(ph));
@@ -282,19 +338,93 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
         const Vec3 offset = stance[i].ankle(gait.toe_off, footprint(i, strike)) -
                             curve_ankle_at(strike + gait.toe_off * per);
         const Quat from_foot = stance[i].foot_orientation(gait.toe_off);
-        solve_leg_ik(sk, p, leg, curve_ankle + (1.0 - s) * offset, from_foot.slerp(s, curve_foot));
+        solve_leg_ik(sk, p, leg, lifted(curve_ankle + (1.0 - s) * offset),
+                     from_foot.slerp(s, curve_foot));
       } else if (ph >= gait.landing) {
         // from the curves onto the next heel strike: the offset at heel strike fades in
         const double s = smoothstep((ph - gait.landing) / (1.0 - gait.landing));
         const Vec3 offset =
             stance[i].ankle(0.0, footprint(i, strike + per)) - curve_ankle_at(strike + per);
-        solve_leg_ik(sk, p, leg, curve_ankle + s * offset,
+        solve_leg_ik(sk, p, leg, lifted(curve_ankle + s * offset),
                      curve_foot.slerp(s, stance[i].foot_orientation(0.0)));
+      } else if (swing_lift > 0) {
+        solve_leg_ik(sk, p, leg, lifted(curve_ankle), curve_foot);
       }
     }
-    m.frames.push_back(p);
+    return p;
+  };
+
+  if (gait.root_path == GaitDef::RootPath::kCentreOfMass) {
+    // (4) the CM path: the pinned walk's, over a steady cycle (the walk is periodic up to the
+    // stride, so any cycle will do), its lateral and vertical motion smoothed to a few harmonics,
+    // its forward motion a steady speed with a dip at each mid-stance
+    const int k0 = per;
+    const auto cm_of = [&](int k) {
+      return whole_body_com(sk, forward_kinematics(sk, frame_at(k)));
+    };
+    std::vector<Vec3> pinned_cm(per);
+    for (int k = 0; k < per; ++k) pinned_cm[k] = cm_of(k0 + k);
+    std::vector<Vec3> residual(per);
+    for (int k = 0; k < per; ++k) residual[k] = pinned_cm[k] - pinned_cm[0] - stride * phase_of(k);
+    Harmonics smooth_cm = fit_harmonics(residual, gait.cm_harmonics);
+    for (size_t j = 1; j < smooth_cm.size(); ++j) smooth_cm[j][0].x() = smooth_cm[j][1].x() = 0;
+    const Vec3 cm_stride = gait.cm_stride_scale * stride;
+    const double cycle_s = per / gait.fps;
+    const double mean_speed = cm_stride.x() / cycle_s;
+    const auto cm_target = [&](int k) {
+      Vec3 c = pinned_cm[0] + cm_stride * phase_of(k - k0) + evaluate(smooth_cm, k, per);
+      // forward speed v (1 - e cos(4 pi (phase - slowest))): slowest at both mid-stances
+      c.x() -= gait.cm_forward_speed_variation * mean_speed * cycle_s / (4 * kPi) *
+               std::sin(4 * kPi * (phase_of(k) - gait.cm_slowest_phase));
+      c.z() -= gait.cm_height_margin;
+      return c;
+    };
+
+    // (5) the root that carries the CM along that path: fixed-point iterations, each adding the
+    // remaining CM error (fitted as harmonics per cycle) to the root; the footprints follow the
+    // root (they are where the curves put the flat foot), the stance legs are re-pinned every
+    // time. The swing lift is updated alongside from the lowest sole corner in mid-swing.
+    extra_stride = cm_stride - stride;
+    correction.assign(gait.cm_root_harmonics + 1, {Vec3::Zero(), Vec3::Zero()});
+    const double mid_swing_from = gait.toe_off + (1.0 - gait.toe_off) / 3.0;
+    const double mid_swing_to = gait.toe_off + 2.0 * (1.0 - gait.toe_off) / 3.0;
+    for (int it = 0; it < gait.cm_iterations; ++it) {
+      std::vector<Vec3> error(per);
+      double lift_needed = -1e9;
+      for (int k = 0; k < per; ++k) {
+        const Pose p = frame_at(k0 + k);
+        error[k] = cm_target(k0 + k) - whole_body_com(sk, forward_kinematics(sk, p));
+        for (int i = 0; i < 2; ++i) {
+          const double ph = leg_phase(i, k0 + k);
+          if (ph < mid_swing_from || ph > mid_swing_to) continue;
+          const double deficit = gait.swing_clearance - lowest_corner(sk, p, legs[i].foot);
+          lift_needed = std::max(lift_needed, deficit / lift_window(ph));
+        }
+      }
+      const Harmonics update = fit_harmonics(error, gait.cm_root_harmonics);
+      for (size_t j = 0; j < update.size(); ++j) {
+        correction[j][0] += update[j][0];
+        correction[j][1] += update[j][1];
+      }
+      if (gait.swing_clearance > 0 && lift_needed > -1e9)
+        swing_lift = std::max(0.0, swing_lift + lift_needed);
+    }
   }
+
+  Motion m;
+  m.fps = gait.fps;
+  const int n = gait.cycles * per + 1;
+  for (int k = 0; k < n; ++k) m.frames.push_back(frame_at(k));
   return m;
+}
+
+GaitDef plausible_gait() {
+  GaitDef g;
+  g.root_path = GaitDef::RootPath::kCentreOfMass;
+  g.swing_clearance = 0.028;  // m: 2.5 cm in mid-swing (issue 16) with a few mm to spare
+  g.cm_stride_scale = 1.03;   // 1.19 -> 1.23 m/s at the same cadence (DESIGN §4: 1.2-1.4)
+  g.cm_height_margin = 0.005;
+  return g;
 }
 
 }  // namespace kw

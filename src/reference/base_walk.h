@@ -15,6 +15,20 @@
 // ankle position of its foot-flat phase; (3) every stance foot is put on its pivot by leg IK, and
 // the swing foot is blended by leg IK from its toe-off pose into the curves and back onto the next
 // footprint's heel-strike pose. Nothing slides.
+//
+// That root path makes the pelvis surge every step (0.72–1.93 m/s): an implied floor force of
+// ~1 g sideways after each heel strike, which no body produces (DESIGN §4; measured by
+// dynamics/reference_dynamics.h). RootPath::kCentreOfMass builds a walk a person could have
+// walked instead: the whole-body centre of mass follows a prescribed smooth path and the root is
+// solved so that it does. The path is the pinned pass's own CM path, its lateral and vertical
+// motion kept to a few harmonics per cycle (the sway over the stance foot and the inverted
+// pendulum's rise and fall, lowest in double support), its forward motion replaced by a steady
+// speed that dips by cm_forward_speed_variation at mid-stance (the pendulum trades speed for
+// height; Winter ch. 4: the CM's forward speed varies by a few per cent to ~10 %). Footprints, the
+// stance pinning and the swing blends are the same construction on the solved root; the swing
+// foot's lowest sole corner is lifted (leg IK, a smooth window over the swing) so that it clears
+// the floor by swing_clearance in mid-swing. data/base_walk.bvh stays the kPinnedPivots walk, bit
+// for bit; plausible_gait() gives the settings of data/base_walk_plausible.bvh.
 #pragma once
 
 #include <utility>
@@ -39,9 +53,28 @@ struct GaitDef {
                               // foot has no toe joint: it rolls about its front edge)
   int root_harmonics = 4;     // Fourier harmonics per cycle of the smoothed root path
   double forward_speed_variation = 1.0;  // share of the pinned pass's forward oscillation kept
-  double root_drop = 0.0;     // m, lowers the whole root path
-  double knee_reach_margin = 4.0;  // degrees of knee flexion a stance leg keeps at full reach
-  int drop_smoothing_frames = 3;   // half width of the envelope that smooths reach corrections
+  double root_drop = 0.0;                // m, lowers the whole root path
+  double knee_reach_margin = 4.0;        // degrees of knee flexion a stance leg keeps at full reach
+  int drop_smoothing_frames = 3;  // half width of the envelope that smooths reach corrections
+
+  // how the root path is found (see the top of this file)
+  enum class RootPath {
+    kPinnedPivots,  // the pinned, smoothed pass: data/base_walk.bvh
+    kCentreOfMass,  // the root carries the whole-body CM along a smooth path
+  };
+  RootPath root_path = RootPath::kPinnedPivots;
+  // kCentreOfMass settings
+  double cm_forward_speed_variation = 0.05;  // ± share of the mean forward CM speed, twice a cycle
+  double cm_slowest_phase = 0.30;  // phase of the slowest CM: mid-stance of the left leg (the
+                                   // right's is half a cycle later)
+  int cm_harmonics = 4;            // harmonics per cycle kept of the lateral and vertical CM path
+  double cm_height_margin = 0.0;   // m, lowers the CM path (stance legs keep a bent knee)
+  double cm_stride_scale = 1.0;    // stretches the pinned pass's stride (faster walk, same cadence)
+  int cm_root_harmonics = 16;      // harmonics per cycle of the solved root path (cycle_frames / 2:
+                                   // it carries the CM exactly at every frame)
+  int cm_iterations = 40;          // fixed-point iterations of the root solve
+  double swing_clearance = 0.0;    // m, the swing foot's lowest sole corner above the floor in
+                                   // mid-swing (the middle third of the swing); 0: no lift
 
   // sagittal joint angles of one leg, degrees; flexion / dorsiflexion positive
   Keys hip = {{0.00, 30},  {0.10, 27}, {0.20, 20}, {0.30, 11}, {0.40, 2},  {0.50, -8},
@@ -51,8 +84,8 @@ struct GaitDef {
                {0.72, 62}, {0.78, 55}, {0.85, 35}, {0.91, 15}, {0.96, 4}};
   // swing dorsiflexes a few degrees more than the ~0° of the norms: the box foot has no toes to
   // clear the floor with
-  Keys ankle = {{0.00, 0},  {0.07, -5}, {0.20, 3}, {0.45, 10}, {0.55, 2}, {0.62, -18},
-                {0.67, -4}, {0.72, 5},  {0.78, 10}, {0.86, 9}, {0.93, 4}};
+  Keys ankle = {{0.00, 0},  {0.07, -5}, {0.20, 3},  {0.45, 10}, {0.55, 2}, {0.62, -18},
+                {0.67, -4}, {0.72, 5},  {0.78, 10}, {0.86, 9},  {0.93, 4}};
   // pelvis, degrees: mean anterior tilt plus a double-frequency oscillation; obliquity and
   // rotation once per cycle (rotation: the swing side forward)
   double pelvis_mean_tilt = 8.0;
@@ -72,5 +105,9 @@ struct GaitDef {
 // The synthesised walk, starting at left heel strike with the root above the origin, walking
 // along +x. cycles * cycle_frames + 1 frames (the last closes the cycle).
 Motion synthesize_base_walk(const Skeleton& skeleton, const GaitDef& gait = {});
+
+// The settings of data/base_walk_plausible.bvh: RootPath::kCentreOfMass with its figures chosen
+// to meet issue 16's goals (tests/dynamics/plausible_base_walk_test.cpp).
+GaitDef plausible_gait();
 
 }  // namespace kw

@@ -50,6 +50,28 @@ double worst_foot_slide(const Skeleton& skeleton, const Motion& motion) {
   return worst;
 }
 
+double swing_clearance(const Skeleton& skeleton, const Motion& motion) {
+  const FootContacts contacts = detect_foot_contacts(skeleton, motion);
+  double lowest = 1e9;
+  for (int side = 0; side < 2; ++side) {
+    const int foot = side == 0 ? kFootL : kFootR;
+    const std::vector<bool>& c = side == 0 ? contacts.left : contacts.right;
+    for (int f = 1; f < motion.size(); ++f) {
+      if (c[f] || !c[f - 1]) continue;  // f: the first frame of a swing
+      int e = f;
+      while (e < motion.size() && !c[e]) ++e;
+      if (e == motion.size()) break;  // the clip ends in this swing
+      const int length = e - f;
+      for (int k = f + length / 3; k < e - length / 3; ++k)
+        for (const Vec3& corner :
+             box_corners(skeleton, forward_kinematics(skeleton, motion.frames[k]), foot))
+          lowest = std::min(lowest, corner.z());
+      f = e;
+    }
+  }
+  return lowest < 1e9 ? lowest : 0.0;
+}
+
 ReferenceSummary summarize_reference(const Skeleton& skeleton, const Motion& motion,
                                      const Motion* base) {
   ReferenceSummary s;
@@ -104,6 +126,7 @@ ReferenceSummary summarize_reference(const Skeleton& skeleton, const Motion& mot
     s.pelvis_offset_m /= motion.size();
   }
   s.foot_slide_m = worst_foot_slide(skeleton, motion);
+  s.swing_clearance_min_m = swing_clearance(skeleton, motion);
   return s;
 }
 
@@ -122,7 +145,8 @@ nlohmann::json to_json(const ReferenceSummary& s) {
       {"pelvis_offset_m", s.pelvis_offset_m},
       {"foot_slide_m", s.foot_slide_m},
       {"knee_flexion_max_deg", s.knee_flexion_max_deg},
-      {"knee_flexion_stance_max_deg", s.knee_flexion_stance_max_deg}};
+      {"knee_flexion_stance_max_deg", s.knee_flexion_stance_max_deg},
+      {"swing_clearance_min_m", s.swing_clearance_min_m}};
 }
 
 }  // namespace kw

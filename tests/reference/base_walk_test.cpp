@@ -91,5 +91,52 @@ TEST(BaseWalk, ShippedFileIsTheSynthesisedWalk) {
   }
 }
 
+// The centre-of-mass walk (RootPath::kCentreOfMass, data/base_walk_plausible.bvh): its floor
+// forces are tested in tests/dynamics/plausible_base_walk_test.cpp; here its kinematics.
+const Motion& plausible_walk() {
+  static const Motion m = synthesize_base_walk(character(), plausible_gait());
+  return m;
+}
+
+TEST(PlausibleBaseWalk, MeasuresLikeANormalHumanWalk) {
+  const ReferenceSummary s = summarize_reference(character(), plausible_walk());
+  EXPECT_GE(s.speed_mps, 1.2);
+  EXPECT_LE(s.speed_mps, 1.4);
+  EXPECT_GE(s.cadence_spm, 105.0);
+  EXPECT_LE(s.cadence_spm, 120.0);
+  EXPECT_LE(s.foot_slide_m, 0.005);
+  EXPECT_GE(s.knee_flexion_max_deg, 55.0);
+  EXPECT_LE(s.knee_flexion_max_deg, 70.0);
+  EXPECT_GE(s.knee_flexion_stance_max_deg, 10.0);
+  EXPECT_LE(s.knee_flexion_stance_max_deg, 28.0);
+  // the swing foot clears the floor by 2.5 cm in mid-swing (issue 16); the pinned walk: ~4 mm
+  EXPECT_GE(s.swing_clearance_min_m, 0.025);
+  EXPECT_LT(swing_clearance(character(), walk()), 0.025);
+}
+
+TEST(PlausibleBaseWalk, NoFootGoesBelowTheFloor) {
+  const Skeleton& sk = character();
+  for (int f = 0; f < plausible_walk().size(); ++f) {
+    const GlobalPose g = forward_kinematics(sk, plausible_walk().frames[f]);
+    for (int foot : {kFootL, kFootR})
+      for (const Vec3& c : box_corners(sk, g, foot)) EXPECT_GT(c.z(), -1e-3) << "frame " << f;
+  }
+}
+
+TEST(PlausibleBaseWalk, ShippedFileIsTheSynthesisedWalk) {
+  const std::string path = test::project_data("base_walk_plausible.bvh");
+  ASSERT_TRUE(test::exists(path)) << "data/base_walk_plausible.bvh must be committed "
+                                     "(kinectwalker base-walk --plausible --out ...)";
+  const Motion shipped = load_motion_bvh(character(), path);
+  ASSERT_EQ(shipped.size(), plausible_walk().size());
+  for (int f = 0; f < plausible_walk().size(); ++f) {
+    const GlobalPose a = forward_kinematics(character(), plausible_walk().frames[f]);
+    const GlobalPose b = forward_kinematics(character(), shipped.frames[f]);
+    for (int i = 0; i < character().size(); ++i)
+      ASSERT_LT((a.positions[i] - b.positions[i]).norm(), 1e-9)
+          << "data/base_walk_plausible.bvh is stale: rerun ./kw base-walk --plausible --out ...";
+  }
+}
+
 }  // namespace
 }  // namespace kw
