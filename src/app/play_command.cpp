@@ -50,7 +50,8 @@ constexpr const char* kRoutinePrefix = "routine:";
 
 // a performance by its command-line name: a file, or "routine:NAME"
 std::unique_ptr<FileSource> open_source(const Skeleton& skeleton, const std::string& input,
-                                        InputFormat format, bool loop) {
+                                        InputFormat format, bool loop,
+                                        const BvhImportOptions& bvh = {}) {
   if (input.rfind(kRoutinePrefix, 0) == 0) {
     const std::string name = input.substr(std::string(kRoutinePrefix).size());
     Performance p;
@@ -63,7 +64,15 @@ std::unique_ptr<FileSource> open_source(const Skeleton& skeleton, const std::str
     p.source = name;
     return std::make_unique<FileSource>(std::move(p), loop);
   }
-  return std::make_unique<FileSource>(input, format, loop);
+  return std::make_unique<FileSource>(read_performance(input, format, bvh), loop);
+}
+
+BvhImportOptions bvh_options(const PlayArgs& a) {
+  BvhImportOptions o;
+  if (!a.bvh_unit.empty()) o.length_scale = parse_bvh_unit(a.bvh_unit, "--unit");
+  if (!a.bvh_up.empty()) o.up_axis = parse_bvh_up_axis(a.bvh_up, "--up");
+  o.map_path = a.bvh_map;
+  return o;
 }
 
 // whether `name` may be sent in a control message (docs/protocol.md, "Names")
@@ -164,7 +173,7 @@ void run_play(const PlayArgs& a) {
 
   const InputFormat format = parse_input_format(a.format, "--format");
   std::unique_ptr<FileSource> file;
-  if (!live) file = open_source(skeleton, a.input, format, a.loop);
+  if (!live) file = open_source(skeleton, a.input, format, a.loop, bvh_options(a));
   const auto source_name = [&] {
     return live ? std::string("ws") : file->performance().format + ":" + file->performance().source;
   };
@@ -369,6 +378,10 @@ void add_play_command(CLI::App& app) {
                       "), or 'ws' for live poses over the WebSocket")
       ->required();
   cmd->add_option("--format", a->format, "input format: " + input_format_names());
+  cmd->add_option("--unit", a->bvh_unit,
+                  "a BVH input's length unit (m, cm, mm, inch, cmu; guessed)");
+  cmd->add_option("--up", a->bvh_up, "a BVH input's up axis, y or z (default: guessed)");
+  cmd->add_option("--map", a->bvh_map, "a name table for a BVH input (docs/foundation.md)");
   cmd->add_option("--params", a->params, "parameter table (θ blended at the person's P)");
   cmd->add_option("--theta", a->theta,
                   "one θ for every P (a kw tune output or the ten named gains, JSON)");

@@ -28,6 +28,8 @@ struct PlayArgs {
   unsigned seed = 1;          // the game's seed: its throws and pool sizes
   // what of the person the biped copies: any of trunk, arms, knees, comma-separated, or none
   std::string copy = "trunk,arms,knees";
+  // how a BVH input is read (bvh/bvh_import.h): its unit, up axis, a name table; empty: guessed
+  std::string bvh_unit, bvh_up, bvh_map;
 };
 
 // Plays and prints the result (one JSON line; a summary line before it unless args.json).

@@ -1,7 +1,10 @@
-// kinectwalker reference [FILE.bvh] [--P x,y,z] [--mirror] [--out FILE.bvh] [--json]
+// kinectwalker reference [FILE.bvh] [--unit U] [--up y|z] [--map FILE.json] [--P x,y,z] [--mirror]
+//                        [--out FILE.bvh] [--json]
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
@@ -19,11 +22,39 @@ struct ReferenceArgs {
   bool mirror = false;
   std::string out;
   bool json = false;
+  std::string unit, up, map;  // how to read the BVH file (empty: guessed, none)
 };
+
+BvhImportOptions import_options(const ReferenceArgs& a) {
+  BvhImportOptions o;
+  if (!a.unit.empty()) o.length_scale = parse_bvh_unit(a.unit, "--unit");
+  if (!a.up.empty()) o.up_axis = parse_bvh_up_axis(a.up, "--up");
+  o.map_path = a.map;
+  return o;
+}
+
+// how the file was read: units, up axis, the layout and which joint each body follows
+void add_mapping(nlohmann::json& j, const MotionImport& in) {
+  j["unit"] = bvh_unit_name(in.units.length_scale);
+  j["unit_guessed"] = in.length_guessed;
+  j["up_axis"] = std::string(1, in.units.up_axis);
+  j["up_axis_guessed"] = in.up_axis_guessed;
+  j["layout"] = in.map.layout;
+  nlohmann::json mapped = nlohmann::json::object();
+  for (const auto& [body, joint] : in.map.mapped) mapped[body] = joint;
+  j["mapped"] = mapped;
+  j["ignored"] = in.map.ignored;
+}
 
 void run_reference(const ReferenceArgs& a) {
   const Skeleton sk = make_character();
-  const Motion base = load_base_walk(sk, a.input);
+  // a file (the shipped base walk by default) through the retargeting map; without the shipped
+  // file, the base walk synthesised anew
+  const std::string path = a.input.empty() ? default_base_walk_path() : a.input;
+  std::optional<MotionImport> imported;
+  if (!a.input.empty() || std::filesystem::exists(path))
+    imported = import_motion_bvh(sk, path, {}, import_options(a));
+  const Motion base = imported ? imported->motion : load_base_walk(sk);
   const ModulationParams p = parse_p(a.p);
   const bool modulated = p.x != 0 || p.y != 0 || p.z != 0;
   ModulationResult mod;
@@ -46,6 +77,7 @@ void run_reference(const ReferenceArgs& a) {
     j["leg_ik_worst_error_m"] = mod.worst_foot_error_m;
   }
   if (!a.out.empty()) j["written"] = a.out;
+  if (imported) add_mapping(j, *imported);
   if (a.json) {
     std::cout << j.dump() << "\n";
     return;
@@ -60,6 +92,14 @@ void run_reference(const ReferenceArgs& a) {
       "  P = (%.3f, %.3f, %.3f): measured upper-body CM offset (%.4f, %.4f) m, pelvis %.4f m\n",
       p.x, p.y, p.z, s.upper_body_com_offset_m.x(), s.upper_body_com_offset_m.y(),
       s.pelvis_offset_m);
+  if (imported) {
+    std::printf(
+        "  read as: layout %s, unit %s%s, up axis %s%s, %zu bodies mapped, %zu joints folded\n",
+        imported->map.layout.c_str(), j["unit"].get<std::string>().c_str(),
+        imported->length_guessed ? " (guessed)" : "", j["up_axis"].get<std::string>().c_str(),
+        imported->up_axis_guessed ? " (guessed)" : "", imported->map.mapped.size(),
+        imported->map.ignored.size());
+  }
   if (!a.out.empty()) std::printf("  wrote %s\n", a.out.c_str());
 }
 
@@ -72,7 +112,13 @@ void add_reference_command(CLI::App& app) {
       "build a reference walk (the base walk, or a BVH file), modulate and summarise it");
   cmd->add_option(
       "file", args->input,
-      "BVH file (CMU, Poser-style or this project's layout); default: data/base_walk.bvh");
+      "BVH file of any recognisable skeleton (docs/foundation.md); default: data/base_walk.bvh");
+  cmd->add_option("--unit", args->unit,
+                  "the file's length unit: m, cm, mm, inch, cmu or metres per unit (default: "
+                  "guessed from the skeleton's height)");
+  cmd->add_option("--up", args->up, "the file's up axis: y or z (default: guessed)");
+  cmd->add_option("--map", args->map,
+                  "a name table for joints the recogniser does not know (docs/foundation.md)");
   cmd->add_option("--P", args->p, "modulation P_x,P_y,P_z in metres (lateral, vertical, sagittal)");
   cmd->add_flag("--mirror", args->mirror, "mirror in the sagittal plane (swap left and right)");
   cmd->add_option("--out", args->out, "write the resulting motion as BVH");

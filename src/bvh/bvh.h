@@ -39,6 +39,8 @@ struct BvhClip {
   // offset unless the joint has position channels, which replace it)
   Quat local_rotation(int frame, int joint) const;
   Vec3 local_translation(int frame, int joint) const;
+  // every joint's position in the rest pose (offsets only, no channels), world axes
+  std::vector<Vec3> rest_positions() const;
 };
 
 struct BvhUnits {
@@ -47,7 +49,7 @@ struct BvhUnits {
 };
 
 // Guesses the length unit from the skeleton's size (a standing adult's hip height is ~0.9 m):
-// returns 1, 0.01, 0.0254 or 0.056444 (CMU's units) for a clip read with length_scale 1.
+// returns 1, 0.056444 (CMU's units), 0.0254, 0.01 or 0.001 for a clip read with length_scale 1.
 double guess_bvh_length_scale(const BvhClip& clip_in_file_units);
 
 // Parses BVH text. `source` names the file in errors. Throws InputError (source, line, problem) for

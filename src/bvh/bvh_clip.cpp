@@ -73,6 +73,16 @@ Vec3 BvhClip::local_translation(int frame, int joint) const {
   return translation;
 }
 
+std::vector<Vec3> BvhClip::rest_positions() const {
+  std::vector<Vec3> rest(joints.size(), Vec3::Zero());
+  for (size_t j = 0; j < joints.size(); ++j) {
+    const int parent = joints[j].parent;
+    const bool has_parent = parent >= 0 && static_cast<size_t>(parent) < j;
+    rest[j] = (has_parent ? rest[parent] : Vec3::Zero()) + joints[j].offset;
+  }
+  return rest;
+}
+
 double guess_bvh_length_scale(const BvhClip& clip_in_file_units) {
   const std::vector<BvhJoint>& joints = clip_in_file_units.joints;
   if (joints.empty()) return 1.0;
@@ -101,7 +111,7 @@ double guess_bvh_length_scale(const BvhClip& clip_in_file_units) {
 
   // the candidate unit that brings the hip nearest a standing adult's, on a log scale
   constexpr double kAdultHipHeight = 0.9;  // m
-  constexpr std::array<double, 4> kCandidates = {1.0, 0.056444, 0.0254, 0.01};
+  constexpr std::array<double, 5> kCandidates = {1.0, 0.056444, 0.0254, 0.01, 0.001};
   double best = kCandidates[0];
   double best_error = kInf;
   for (double scale : kCandidates) {

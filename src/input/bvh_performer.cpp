@@ -1,5 +1,5 @@
 // BVH clip -> Kinect frames: forward kinematics over the clip's own hierarchy, then each Kinect
-// joint from a point between two joints (or end sites) of the layout's table.
+// joint from a point between two joints (or end sites) found by the skeleton map.
 #include "input/bvh_performer.h"
 
 #include <cmath>
@@ -34,41 +34,6 @@ struct Layout {
 
 constexpr auto kTracked = TrackingState::kTracked;
 constexpr auto kInferred = TrackingState::kInferred;
-
-// CMU (B. Hahne's BVH conversion): Spine1's child Neck sits at shoulder level
-const Layout& cmu_layout() {
-  static const Layout layout = {
-      "cmu",
-      {
-          {Joint::kSpineBase, {"Hips"}, {}, 0.0, kTracked},
-          {Joint::kSpineMid, {"Spine"}, {"Spine1"}, 0.5, kTracked},
-          {Joint::kNeck, {"Neck1"}, {}, 0.0, kTracked},
-          {Joint::kHead, {"Head"}, {"Head", true}, 0.5, kTracked},
-          {Joint::kSpineShoulder, {"Neck"}, {}, 0.0, kTracked},
-          {Joint::kShoulderLeft, {"LeftArm"}, {}, 0.0, kTracked},
-          {Joint::kElbowLeft, {"LeftForeArm"}, {}, 0.0, kTracked},
-          {Joint::kWristLeft, {"LeftHand"}, {}, 0.0, kTracked},
-          {Joint::kHandLeft, {"LeftFingerBase"}, {}, 0.0, kTracked},
-          {Joint::kHandTipLeft, {"LeftHandIndex1", true}, {}, 0.0, kTracked},
-          {Joint::kThumbLeft, {"LThumb", true}, {}, 0.0, kTracked},
-          {Joint::kShoulderRight, {"RightArm"}, {}, 0.0, kTracked},
-          {Joint::kElbowRight, {"RightForeArm"}, {}, 0.0, kTracked},
-          {Joint::kWristRight, {"RightHand"}, {}, 0.0, kTracked},
-          {Joint::kHandRight, {"RightFingerBase"}, {}, 0.0, kTracked},
-          {Joint::kHandTipRight, {"RightHandIndex1", true}, {}, 0.0, kTracked},
-          {Joint::kThumbRight, {"RThumb", true}, {}, 0.0, kTracked},
-          {Joint::kHipLeft, {"LeftUpLeg"}, {}, 0.0, kTracked},
-          {Joint::kKneeLeft, {"LeftLeg"}, {}, 0.0, kTracked},
-          {Joint::kAnkleLeft, {"LeftFoot"}, {}, 0.0, kTracked},
-          {Joint::kFootLeft, {"LeftToeBase"}, {}, 0.0, kTracked},
-          {Joint::kHipRight, {"RightUpLeg"}, {}, 0.0, kTracked},
-          {Joint::kKneeRight, {"RightLeg"}, {}, 0.0, kTracked},
-          {Joint::kAnkleRight, {"RightFoot"}, {}, 0.0, kTracked},
-          {Joint::kFootRight, {"RightToeBase"}, {}, 0.0, kTracked},
-      },
-  };
-  return layout;
-}
 
 // the project's character (data/base_walk.bvh): no hands, so the hand points extend the forearm
 // (hand 8 %, tip 20 % of its length beyond the wrist, the thumb with the hand)
@@ -137,6 +102,109 @@ std::optional<std::vector<ResolvedSource>> resolve(const Layout& layout, const B
   return sources;
 }
 
+// The Kinect joints from a mapped skeleton (bvh_skeleton_map.h). Where the file has no joint for
+// one (no fingers, no neck), a point along the forearm or between the shoulders, kInferred.
+std::vector<ResolvedSource> sources_from_map(const BvhClip& clip, const BvhSkeletonMap& map) {
+  std::vector<ResolvedSource> sources(kJointCount);
+  const auto first_child = [&clip](int j) {
+    for (size_t k = j + 1; k < clip.joints.size(); ++k)
+      if (clip.joints[k].parent == j) return static_cast<int>(k);
+    return -1;
+  };
+  // a joint, or its End Site when it has one and `end_site` is asked for
+  const auto at = [&clip](int j, bool end_site = false) {
+    return ResolvedPoint{j, end_site && clip.joints[j].has_end_site};
+  };
+  // the end of the chain below j (first children): its End Site, else the last joint
+  const auto chain_end = [&](int j) {
+    for (int c = first_child(j); c >= 0; c = first_child(j)) j = c;
+    return at(j, true);
+  };
+  const auto set = [&](Joint joint, ResolvedPoint from, TrackingState state = kTracked) {
+    ResolvedSource& s = sources[static_cast<int>(joint)];
+    s.from = from;
+    s.state = state;
+  };
+  const auto between = [&](Joint joint, ResolvedPoint from, ResolvedPoint to, double t,
+                           TrackingState state = kTracked) {
+    ResolvedSource& s = sources[static_cast<int>(joint)];
+    s = {from, to, true, t, state};
+  };
+
+  set(Joint::kSpineBase, at(map.pelvis));
+  const size_t n = map.spine.size();
+  if (n >= 2) {
+    between(Joint::kSpineMid, at(map.spine[n - 2]), at(map.spine[n - 1]), 0.5);
+  } else {
+    between(Joint::kSpineMid, at(map.pelvis), at(map.chest), 0.5);
+  }
+  set(Joint::kNeck, at(map.head_driver));
+  const int head_child = first_child(map.head);
+  if (clip.joints[map.head].has_end_site) {
+    between(Joint::kHead, at(map.head), at(map.head, true), 0.5);
+  } else if (head_child >= 0) {
+    between(Joint::kHead, at(map.head), at(head_child), 0.5);
+  } else {
+    set(Joint::kHead, at(map.head));
+  }
+  if (map.neck != map.head) {
+    set(Joint::kSpineShoulder, at(map.neck));
+  } else {
+    between(Joint::kSpineShoulder, at(map.arms[0].upper), at(map.arms[1].upper), 0.5, kInferred);
+  }
+  struct ArmJoints {
+    Joint shoulder, elbow, wrist, hand, tip, thumb;
+  };
+  const ArmJoints arm_joints[2] = {{Joint::kShoulderLeft, Joint::kElbowLeft, Joint::kWristLeft,
+                                    Joint::kHandLeft, Joint::kHandTipLeft, Joint::kThumbLeft},
+                                   {Joint::kShoulderRight, Joint::kElbowRight, Joint::kWristRight,
+                                    Joint::kHandRight, Joint::kHandTipRight, Joint::kThumbRight}};
+  for (int s = 0; s < 2; ++s) {
+    const BvhLimb& arm = map.arms[s];
+    const ArmJoints& k = arm_joints[s];
+    set(k.shoulder, at(arm.upper));
+    set(k.elbow, at(arm.middle));
+    const ResolvedPoint wrist = arm.end >= 0 ? at(arm.end) : at(arm.middle, true);
+    set(k.wrist, wrist);
+    // no fingers: hand 8 %, tip 20 % of the forearm beyond the wrist, the thumb with the hand
+    const ResolvedPoint elbow = at(arm.middle);
+    if (arm.tip >= 0) {
+      set(k.hand, at(arm.tip));
+      set(k.tip, chain_end(arm.tip));
+    } else {
+      between(k.hand, elbow, wrist, 1.08, kInferred);
+      between(k.tip, elbow, wrist, 1.2, kInferred);
+    }
+    if (arm.thumb >= 0) {
+      set(k.thumb, chain_end(arm.thumb));
+    } else {
+      between(k.thumb, elbow, wrist, 1.08, kInferred);
+    }
+  }
+  struct LegJoints {
+    Joint hip, knee, ankle, foot;
+  };
+  const LegJoints leg_joints[2] = {
+      {Joint::kHipLeft, Joint::kKneeLeft, Joint::kAnkleLeft, Joint::kFootLeft},
+      {Joint::kHipRight, Joint::kKneeRight, Joint::kAnkleRight, Joint::kFootRight}};
+  for (int s = 0; s < 2; ++s) {
+    const BvhLimb& leg = map.legs[s];
+    const LegJoints& k = leg_joints[s];
+    set(k.hip, at(leg.upper));
+    set(k.knee, at(leg.middle));
+    set(k.ankle, at(leg.end));
+    const int toe = leg.tip >= 0 ? leg.tip : first_child(leg.end);
+    if (toe >= 0) {
+      set(k.foot, at(toe));
+    } else if (clip.joints[leg.end].has_end_site) {
+      set(k.foot, at(leg.end, true));
+    } else {
+      set(k.foot, at(leg.end), kInferred);
+    }
+  }
+  return sources;
+}
+
 // world positions (z up) of every joint and end site of one frame
 void frame_positions(const BvhClip& clip, int frame, std::vector<Vec3>& joint_positions,
                      std::vector<Vec3>& end_sites) {
@@ -167,16 +235,15 @@ BvhPerformerOptions default_bvh_performer_options() {
 
 Performance bvh_performance(const BvhClip& clip, const std::string& source,
                             const BvhPerformerOptions& options) {
+  return bvh_performance(clip, map_bvh_skeleton(clip, source), source, options);
+}
+
+Performance bvh_performance(const BvhClip& clip, const BvhSkeletonMap& map,
+                            const std::string& source, const BvhPerformerOptions& options) {
+  // this project's own skeleton has a table of its own (no hands, no neck); any other from the map
   std::optional<std::vector<ResolvedSource>> sources;
-  for (const Layout* layout : {&cmu_layout(), &kw_layout()}) {
-    sources = resolve(*layout, clip);
-    if (sources) break;
-  }
-  if (!sources) {
-    throw InputError(source, 0,
-                     "unrecognised BVH skeleton (expected the CMU layout or this project's own, "
-                     "e.g. data/base_walk.bvh)");
-  }
+  if (map.layout == "kw") sources = resolve(kw_layout(), clip);
+  if (!sources) sources = sources_from_map(clip, map);
   if (clip.frames.empty()) throw InputError(source, 0, "no frames");
 
   Performance performance;
@@ -239,8 +306,10 @@ Performance bvh_performance(const BvhClip& clip, const std::string& source,
   return performance;
 }
 
-Performance read_bvh_performance(const std::string& path, const BvhPerformerOptions& options) {
-  return bvh_performance(read_bvh(path), path, options);
+Performance read_bvh_performance(const std::string& path, const BvhPerformerOptions& options,
+                                 const BvhImportOptions& import_options) {
+  const BvhImport in = read_bvh_import(path, import_options);
+  return bvh_performance(in.clip, in.map, path, options);
 }
 
 }  // namespace kw

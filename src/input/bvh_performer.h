@@ -1,14 +1,16 @@
 // A motion-capture clip as the person (DESIGN §10): BVH joint positions turned into Kinect v2
 // body frames, as if the performer stood in front of the sensor facing it.
 //
-// Two skeleton layouts are recognised by their joint names: the 31-joint CMU layout and the
-// project's own (data/base_walk.bvh: pelvis, abdomen, chest, head, upper_arm_l, ...). Frames keep
-// the clip's rate (the frame sanitizer resamples to 30 Hz).
+// Any skeleton the retargeting map recognises (bvh_skeleton_map.h: the same map `reference` and
+// `walk` use), the project's own (data/base_walk.bvh) with a table of its own. Frames keep the
+// clip's rate (the frame sanitizer resamples to 30 Hz).
 #pragma once
 
 #include <string>
 
 #include "bvh/bvh.h"
+#include "bvh/bvh_import.h"
+#include "bvh/bvh_skeleton_map.h"
 #include "input/performance.h"
 
 namespace kw {
@@ -30,10 +32,13 @@ BvhPerformerOptions default_bvh_performer_options();
 // counterpart, e.g. the hands of the project's skeleton). The performer faces the sensor in the
 // first frame (facing from the hip line) with the hips `distance_m` in front of it; a dropped
 // calibration pose is reported in the warnings. No orientations. Throws InputError naming `source`
-// if the layout is not recognised.
+// if the skeleton cannot be mapped (map_bvh_skeleton).
 Performance bvh_performance(const BvhClip& clip, const std::string& source,
                             const BvhPerformerOptions& options = {});
-// Reads the file (units guessed as read_bvh does) and converts it.
-Performance read_bvh_performance(const std::string& path, const BvhPerformerOptions& options = {});
+Performance bvh_performance(const BvhClip& clip, const BvhSkeletonMap& map,
+                            const std::string& source, const BvhPerformerOptions& options = {});
+// Reads the file (bvh_import.h: units and up axis guessed unless given) and converts it.
+Performance read_bvh_performance(const std::string& path, const BvhPerformerOptions& options = {},
+                                 const BvhImportOptions& import_options = {});
 
 }  // namespace kw

@@ -116,7 +116,8 @@ InputFormat detect_input_format(const std::string& path, std::string_view text) 
                        "; name one of kinect-csv, keraal, ntu, bvh, blazepose, rec with --from)");
 }
 
-Performance read_performance(const std::string& path, InputFormat format) {
+Performance read_performance(const std::string& path, InputFormat format,
+                             const BvhImportOptions& bvh) {
   const std::string text = read_text_file(path, kMaxFileBytes);
   if (format == InputFormat::kAuto) format = detect_input_format(path, text);
   switch (format) {
@@ -126,8 +127,10 @@ Performance read_performance(const std::string& path, InputFormat format) {
       return parse_keraal(text, path);
     case InputFormat::kNtu:
       return parse_ntu_skeleton(text, path);
-    case InputFormat::kBvh:
-      return bvh_performance(parse_bvh(text, path, {0.0, 'y'}), path);
+    case InputFormat::kBvh: {
+      const BvhImport in = import_bvh(text, path, bvh);
+      return bvh_performance(in.clip, in.map, path);
+    }
     case InputFormat::kBlazePose:
       return parse_blazepose_jsonl(text, path);
     case InputFormat::kRecording:

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "bvh/bvh_import.h"
 #include "input/performance.h"
 
 namespace kw {
@@ -25,7 +26,9 @@ std::string input_format_names();
 InputFormat detect_input_format(const std::string& path, std::string_view text);
 
 // Reads a performance in the given format (kAuto: detect_input_format). Throws InputError naming
-// the file, line and problem for anything unreadable; never returns an empty performance.
-Performance read_performance(const std::string& path, InputFormat format = InputFormat::kAuto);
+// the file, line and problem for anything unreadable; never returns an empty performance. `bvh`:
+// how a BVH file is read (units, up axis, a name table; bvh_import.h).
+Performance read_performance(const std::string& path, InputFormat format = InputFormat::kAuto,
+                             const BvhImportOptions& bvh = {});
 
 }  // namespace kw

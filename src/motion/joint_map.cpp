@@ -5,6 +5,23 @@
 #include "core/error.h"
 
 namespace kw {
+namespace {
+
+// the character's own skeleton, joint for body, parent for parent
+bool same_hierarchy(const Skeleton& skeleton, const BvhClip& clip) {
+  if (static_cast<int>(clip.joints.size()) != skeleton.size()) return false;
+  for (int b = 0; b < skeleton.size(); ++b) {
+    const int j = clip.find(skeleton[b].name);
+    if (j < 0) return false;
+    const int p = skeleton[b].parent;
+    const int jp = clip.joints[j].parent;
+    if ((p < 0) != (jp < 0)) return false;
+    if (p >= 0 && clip.joints[jp].name != skeleton[p].name) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 const JointMapEntry& JointMap::entry(const std::string& body) const {
   for (const JointMapEntry& e : entries)
@@ -16,72 +33,54 @@ JointMap kw_joint_map(const Skeleton& skeleton) {
   JointMap map;
   map.layout = "kw";
   map.direct = true;
-  for (const Body& b : skeleton.bodies) map.entries.push_back({b.name, b.name, ""});
+  for (const Body& b : skeleton.bodies) {
+    map.entries.push_back({b.name, b.name, "", "", false});
+    map.mapped.emplace_back(b.name, b.name);
+  }
   map.left_hip = "thigh_l";
   map.right_hip = "thigh_r";
   return map;
 }
 
-JointMap cmu_joint_map() {
+JointMap make_joint_map(const Skeleton& skeleton, const BvhClip& clip, const BvhSkeletonMap& m) {
+  if (m.layout == "kw" && same_hierarchy(skeleton, clip)) return kw_joint_map(skeleton);
+  const auto name = [&](int j) { return j < 0 ? std::string() : clip.joints[j].name; };
   JointMap map;
-  map.layout = "cmu";
+  map.layout = m.layout == "kw" ? "auto" : m.layout;
+  // trunk, head and feet: frames aligned
   map.entries = {
-      {"pelvis", "Hips", ""},
-      {"abdomen", "LowerBack", ""},
-      {"chest", "Spine1", ""},
-      {"head", "Neck1", ""},
-      {"upper_arm_l", "LeftArm", "LeftForeArm"},
-      {"forearm_l", "LeftForeArm", "LeftHand"},
-      {"upper_arm_r", "RightArm", "RightForeArm"},
-      {"forearm_r", "RightForeArm", "RightHand"},
-      {"thigh_l", "LeftUpLeg", "LeftLeg"},
-      {"shin_l", "LeftLeg", "LeftFoot"},
-      {"foot_l", "LeftFoot", ""},
-      {"thigh_r", "RightUpLeg", "RightLeg"},
-      {"shin_r", "RightLeg", "RightFoot"},
-      {"foot_r", "RightFoot", ""},
+      {"pelvis", name(m.pelvis), "", "", false},
+      {"abdomen", name(m.abdomen), "", "", false},
+      {"chest", name(m.chest), "", "", false},
+      {"head", name(m.head_driver), "", "", false},
   };
-  map.left_hip = "LeftUpLeg";
-  map.right_hip = "RightUpLeg";
-  return map;
-}
-
-JointMap poser_joint_map() {
-  JointMap map;
-  map.layout = "poser";
-  map.entries = {
-      {"pelvis", "Hips", ""},
-      {"abdomen", "Ab", ""},
-      {"chest", "Chest", ""},
-      {"head", "Neck", ""},
-      {"upper_arm_l", "LeftShoulder", "LeftElbow"},
-      {"forearm_l", "LeftElbow", "LeftWrist"},
-      {"upper_arm_r", "RightShoulder", "RightElbow"},
-      {"forearm_r", "RightElbow", "RightWrist"},
-      {"thigh_l", "LeftHip", "LeftKnee"},
-      {"shin_l", "LeftKnee", "LeftAnkle"},
-      {"foot_l", "LeftAnkle", ""},
-      {"thigh_r", "RightHip", "RightKnee"},
-      {"shin_r", "RightKnee", "RightAnkle"},
-      {"foot_r", "RightAnkle", ""},
-  };
-  map.left_hip = "LeftHip";
-  map.right_hip = "RightHip";
-  return map;
-}
-
-JointMap detect_joint_map(const Skeleton& skeleton, const BvhClip& clip,
-                          const std::string& source) {
-  for (const JointMap& map : {kw_joint_map(skeleton), cmu_joint_map(), poser_joint_map()}) {
-    bool all = true;
-    for (const JointMapEntry& e : map.entries)
-      all = all && clip.find(e.source) >= 0 &&
-            (e.source_bone_end.empty() || clip.find(e.source_bone_end) >= 0);
-    if (all) return map;
+  // limbs: bones aligned, each driven by the last joint of its segment
+  const char* suffix[2] = {"_l", "_r"};
+  for (int s = 0; s < 2; ++s) {
+    const BvhLimb& a = m.arms[s];
+    map.entries.push_back({std::string("upper_arm") + suffix[s], name(a.upper_driver),
+                           name(a.upper), name(a.middle), false});
+    map.entries.push_back({std::string("forearm") + suffix[s], name(a.middle_driver),
+                           name(a.middle), name(a.end >= 0 ? a.end : a.middle), a.end < 0});
   }
-  throw InputError(source, 0,
-                   "unknown skeleton layout (known: this project's, CMU 31-joint, Poser-style "
-                   "Hips/Ab/Chest); joint names do not match any retargeting table");
+  for (int s = 0; s < 2; ++s) {
+    const BvhLimb& l = m.legs[s];
+    map.entries.push_back({std::string("thigh") + suffix[s], name(l.upper_driver), name(l.upper),
+                           name(l.middle), false});
+    map.entries.push_back({std::string("shin") + suffix[s], name(l.middle_driver), name(l.middle),
+                           name(l.end), false});
+    map.entries.push_back({std::string("foot") + suffix[s], name(l.end), "", "", false});
+  }
+  map.left_hip = name(m.legs[0].upper);
+  map.right_hip = name(m.legs[1].upper);
+  for (const auto& [body, joint] : m.mapped()) map.mapped.emplace_back(body, name(joint));
+  for (int j : m.ignored) map.ignored.push_back(name(j));
+  return map;
+}
+
+JointMap detect_joint_map(const Skeleton& skeleton, const BvhClip& clip, const std::string& source,
+                          const BvhNameTable* table) {
+  return make_joint_map(skeleton, clip, map_bvh_skeleton(clip, source, table));
 }
 
 }  // namespace kw

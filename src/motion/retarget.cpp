@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "character/character.h"
 #include "core/error.h"
@@ -42,6 +43,18 @@ Vec3 rest_bone_direction(const Skeleton& skeleton, int body) {
   for (int c = 0; c < skeleton.size(); ++c)
     if (skeleton[c].parent == body) return skeleton[c].offset.normalized();
   return -Vec3::UnitZ();
+}
+
+// The rest pose's facing from its hip line (left hip minus right hip), to the nearest quarter turn
+// about up: exactly the identity for a file facing +x (the character's rest), as CMU's do.
+Quat rest_facing(const Vec3& left) {
+  const double yaw = std::atan2(-left.x(), left.y());  // 0 when the left hip is at +y
+  const int quarters = static_cast<int>(std::lround(yaw / (kPi / 2)));
+  if (quarters % 4 == 0) return Quat::Identity();
+  return Quat(Eigen::AngleAxisd(quarters * (kPi / 2), kUp));
+}
+bool is_identity(const Quat& q) {
+  return q.w() == 1.0 && q.x() == 0.0 && q.y() == 0.0 && q.z() == 0.0;
 }
 
 Motion retarget_direct(const Skeleton& skeleton, const BvhClip& clip) {
@@ -106,6 +119,21 @@ Motion retarget(const Skeleton& skeleton, const BvhClip& clip, const JointMap& m
   if (map.direct) return retarget_direct(skeleton, clip);
 
   const SourceGlobals rest = source_fk(clip, -1);
+  const auto joint = [&](const std::string& name) {
+    const int j = clip.find(name);
+    if (j < 0) throw std::invalid_argument("retarget: the clip has no joint '" + name + "'");
+    return j;
+  };
+  const int lhip = joint(map.left_hip), rhip = joint(map.right_hip);
+  // the way the file's rest pose faces (a quarter turn about up; most face +x, some -y)
+  const Quat facing = rest_facing(rest.positions[lhip] - rest.positions[rhip]);
+  const auto bone_start = [&](const JointMapEntry& e) {
+    return rest.positions[joint(e.source_bone_start.empty() ? e.source : e.source_bone_start)];
+  };
+  const auto bone_end = [&](const JointMapEntry& e) {
+    const int j = joint(e.source_bone_end);
+    return e.bone_end_site ? Vec3(rest.positions[j] + clip.joints[j].end_site) : rest.positions[j];
+  };
   // per body: source joint and the rest alignment A with G_body = G_source * A (DESIGN §4)
   struct Binding {
     int body, source;
@@ -113,20 +141,21 @@ Motion retarget(const Skeleton& skeleton, const BvhClip& clip, const JointMap& m
   };
   std::vector<Binding> bindings;
   for (const JointMapEntry& e : map.entries) {
-    Binding b{skeleton.index(e.body), clip.find(e.source), Quat::Identity()};
+    Binding b{skeleton.index(e.body), joint(e.source), facing};
     if (!e.source_bone_end.empty()) {
-      const Vec3 src_dir = rest.positions[clip.find(e.source_bone_end)] - rest.positions[b.source];
-      // A takes the character's rest bone onto the source's rest bone, both in world axes
-      b.align = Quat::FromTwoVectors(rest_bone_direction(skeleton, b.body), src_dir.normalized());
+      const Vec3 src_dir = bone_end(e) - bone_start(e);
+      // A takes the character's rest bone, turned to the file's facing, onto the source's rest
+      // bone, both in world axes: the smallest rotation, so T-pose, A-pose and CMU rest poses
+      // give the same motion
+      const Vec3 ours = rest_bone_direction(skeleton, b.body);
+      const Vec3 our_dir = is_identity(facing) ? ours : Vec3(facing * ours);
+      b.align = Quat::FromTwoVectors(our_dir, src_dir.normalized());
+      if (!is_identity(facing)) b.align = b.align * facing;
     }
     bindings.push_back(b);
   }
-  const int lhip = clip.find(map.left_hip), rhip = clip.find(map.right_hip);
   // leg length (hip to ankle along the rest-pose thigh and shank bones) sets the root's scale
-  const auto bone = [&](const JointMapEntry& e) {
-    return (rest.positions[clip.find(e.source_bone_end)] - rest.positions[clip.find(e.source)])
-        .norm();
-  };
+  const auto bone = [&](const JointMapEntry& e) { return (bone_end(e) - bone_start(e)).norm(); };
   const double source_leg = bone(map.entry("thigh_l")) + bone(map.entry("shin_l"));
   const double our_leg = -(skeleton[kShinL].offset.z() + skeleton[kFootL].offset.z());
   const double scale = our_leg / source_leg;
@@ -167,12 +196,24 @@ Motion resample(const Motion& motion, double fps) {
   return out;
 }
 
+MotionImport import_motion_bvh(const Skeleton& skeleton, const std::string& path,
+                               const RetargetOptions& options,
+                               const BvhImportOptions& import_options) {
+  BvhImport in = read_bvh_import(path, import_options);
+  MotionImport out;
+  out.map = make_joint_map(skeleton, in.clip, in.map);
+  const Motion m = retarget(skeleton, in.clip, out.map, options);
+  out.motion = std::abs(m.fps - kPoseRateHz) < 1e-9 ? m : resample(m, kPoseRateHz);
+  out.units = in.units;
+  out.length_guessed = in.length_guessed;
+  out.up_axis_guessed = in.up_axis_guessed;
+  out.warnings = std::move(in.clip.warnings);
+  return out;
+}
+
 Motion load_motion_bvh(const Skeleton& skeleton, const std::string& path,
-                       const RetargetOptions& options) {
-  const BvhClip clip = read_bvh(path);
-  const JointMap map = detect_joint_map(skeleton, clip, path);
-  const Motion m = retarget(skeleton, clip, map, options);
-  return std::abs(m.fps - kPoseRateHz) < 1e-9 ? m : resample(m, kPoseRateHz);
+                       const RetargetOptions& options, const BvhImportOptions& import_options) {
+  return import_motion_bvh(skeleton, path, options, import_options).motion;
 }
 
 BvhClip motion_to_bvh(const Skeleton& skeleton, const Motion& motion) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bvh/bvh.h"
+#include "bvh/bvh_import.h"
 #include "motion/joint_map.h"
 #include "motion/motion.h"
 
@@ -25,9 +26,24 @@ Motion retarget(const Skeleton& skeleton, const BvhClip& clip, const JointMap& m
 // Resamples to `fps` (root linearly, rotations by slerp), covering the clip's duration.
 Motion resample(const Motion& motion, double fps);
 
-// Reads a BVH file of any known layout and returns it on the character at 30 Hz.
+// A BVH file on the character, with what was found out reading it.
+struct MotionImport {
+  Motion motion;  // at 30 Hz
+  JointMap map;   // the layout, which joint each body maps to, the joints folded away
+  BvhUnits units;
+  bool length_guessed = false, up_axis_guessed = false;
+  std::vector<std::string> warnings;  // the reader's
+};
+
+// Reads a BVH file of any recognisable layout (bvh_import.h: units and up axis guessed unless
+// given, `import_options.map_path` a user's name table) and returns it on the character at 30 Hz.
+// Throws InputError naming the file if it cannot be read or mapped.
+MotionImport import_motion_bvh(const Skeleton& skeleton, const std::string& path,
+                               const RetargetOptions& options = {},
+                               const BvhImportOptions& import_options = {});
 Motion load_motion_bvh(const Skeleton& skeleton, const std::string& path,
-                       const RetargetOptions& options = {});
+                       const RetargetOptions& options = {},
+                       const BvhImportOptions& import_options = {});
 
 // The character's motion as a BVH clip in its own layout (root: 6 channels, others Z Y X
 // rotations), and the file written from it (y up, metres).

@@ -1,1 +1,1 @@
-kw_add_test(bvh_test DEPS kw_bvh)
+kw_add_test(bvh_test DEPS kw_bvh kw_kinematics)

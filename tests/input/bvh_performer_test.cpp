@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "support/layout_fixtures.h"
 #include "support/test_data.h"
 #include "test_frames.h"
 
@@ -104,6 +105,26 @@ TEST(BvhPerformer, OptionsMoveTheSensor) {
   EXPECT_LT((shift - Vec3(0, 0.5, 1.5)).norm(), 1e-9);
 }
 
+// The same map as the retargeting: any of the fixture layouts stands in front of the sensor, every
+// Kinect joint from a joint of the file where it has one.
+TEST(BvhPerformer, EveryFixtureLayoutStandsInFrontOfTheSensor) {
+  Motion m;
+  for (int f = 0; f < 3; ++f)
+    m.frames.push_back(Pose::rest(test::fixture_character(), Vec3(0.01 * f, 0, 0.924)));
+  for (const test::FixtureLayout& layout : test::fixture_layouts()) {
+    const std::string text = format_bvh(test::fixture_clip(layout, m), layout.units);
+    const BvhImport in = import_bvh(text, layout.name);
+    const Performance p = bvh_performance(in.clip, in.map, layout.name);
+    ASSERT_EQ(p.frames.size(), 3u) << layout.name;
+    expect_standing_in_front(p, 2.5);
+    const PersonFrame& f = p.frames[0];
+    EXPECT_EQ(f.state(Joint::kElbowLeft), TrackingState::kTracked) << layout.name;
+    EXPECT_NEAR((f.at(Joint::kKneeLeft) - f.at(Joint::kAnkleLeft)).norm(),
+                -test::fixture_character()[kFootL].offset.z(), 1e-6)
+        << layout.name;
+  }
+}
+
 TEST(BvhPerformer, AnUnknownSkeletonIsRefused) {
   const std::string text =
       "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n"
@@ -113,7 +134,7 @@ TEST(BvhPerformer, AnUnknownSkeletonIsRefused) {
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.source(), "odd.bvh");
-    EXPECT_NE(e.problem().find("unrecognised BVH skeleton"), std::string::npos);
+    EXPECT_NE(e.problem().find("cannot map this skeleton onto the character"), std::string::npos);
   }
 }
 

@@ -160,7 +160,7 @@ const std::map<std::string, Expectation>& expectations() {
       {"rec_huge_value.rec", {3, "absurd coordinate '-2e5' (ElbowRight x"}},
       {"rec_non_unit_orientation.rec", {3, "Neck orientation is not a unit quaternion"}},
       // BVH
-      {"bvh_unknown_skeleton.bvh", {0, "unrecognised BVH skeleton"}},
+      {"bvh_unknown_skeleton.bvh", {0, "cannot map this skeleton onto the character"}},
       {"bvh_truncated.bvh", {20, "file ends after 2 of 3 frames"}},
       // no format
       {"unknown_format.xyz", {0, "unknown input format (extension '.xyz'"}},

@@ -3,15 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "character/character.h"
 #include "core/error.h"
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
+#include "motion/foot_contact.h"
 #include "motion/steps.h"
 #include "reference/base_walk.h"
 #include "reference/reference_summary.h"
+#include "support/layout_fixtures.h"
+#include "support/scratch_dir.h"
 #include "support/test_data.h"
 
 namespace kw {
@@ -62,7 +66,7 @@ TEST(Retarget, KneeFlexionFollowsTheSource) {
   const BvhClip clip = read_bvh(path);
   RetargetOptions o;
   o.drop_calibration_pose = false;
-  const Motion m = retarget(character(), clip, cmu_joint_map(), o);
+  const Motion m = retarget(character(), clip, detect_joint_map(character(), clip, path), o);
   ASSERT_EQ(m.size(), static_cast<int>(clip.frames.size()));
   const int hip = clip.find("LeftUpLeg"), knee = clip.find("LeftLeg"),
             ankle = clip.find("LeftFoot");
@@ -89,7 +93,7 @@ TEST(Retarget, AssimpCmuFilesParseAndRetarget) {
     const std::string path = std::string(test::kAssimpBvhDir) + "/" + name;
     KW_REQUIRE_FILE(path);
     const BvhClip clip = read_bvh(path);
-    EXPECT_EQ(detect_joint_map(character(), clip, path).layout, "cmu") << name;
+    EXPECT_EQ(detect_joint_map(character(), clip, path).layout, "auto") << name;
     expect_plausible(load_motion_bvh(character(), path));
   }
 }
@@ -98,7 +102,7 @@ TEST(Retarget, PoserLayoutRetargets) {
   const std::string path = std::string(test::kAssimpBvhDir) + "/Boxing_Toes.bvh";
   KW_REQUIRE_FILE(path);
   const BvhClip clip = read_bvh(path);
-  EXPECT_EQ(detect_joint_map(character(), clip, path).layout, "poser");
+  EXPECT_EQ(detect_joint_map(character(), clip, path).layout, "auto");
   const Motion m = load_motion_bvh(character(), path);
   EXPECT_EQ(m.size(), static_cast<int>((clip.frames.size() - 1) * clip.frame_time * 30.0) + 1);
   expect_plausible(m);
@@ -128,6 +132,56 @@ TEST(Retarget, UnknownLayoutIsAClearError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("odd.bvh"), std::string::npos);
   }
+}
+
+// The character's own walk written under six other layouts (names, extra joints, rest poses,
+// units, up axes) reads back as the same walk: every joint angle within 1 degree, the same foot
+// contacts (issue 19).
+TEST(Retarget, SixLayoutsRoundTripToTheSameWalk) {
+  const Motion walk = load_motion_bvh(character(), test::project_data("base_walk.bvh"));
+  const FootContacts contacts = detect_foot_contacts(character(), walk);
+  const auto dir = test::scratch_dir("retarget", "layouts");
+  for (const test::FixtureLayout& layout : test::fixture_layouts()) {
+    const std::string path = (dir / (layout.name + ".bvh")).string();
+    write_bvh(path, test::fixture_clip(layout, walk), layout.units);
+    const MotionImport in = import_motion_bvh(character(), path);
+    EXPECT_EQ(in.map.layout, "auto") << layout.name;
+    EXPECT_EQ(in.units.length_scale, layout.units.length_scale) << layout.name;
+    EXPECT_EQ(in.units.up_axis, layout.units.up_axis) << layout.name;
+    const Motion& back = in.motion;
+    ASSERT_EQ(back.size(), walk.size()) << layout.name;
+    // the root turned by one constant yaw (the walk is aligned to +x), the joints unchanged
+    const Quat turn = back.frames[0].rotations[0] * walk.frames[0].rotations[0].conjugate();
+    double worst_deg = 0.0;
+    for (int f = 0; f < walk.size(); ++f) {
+      const Pose &a = walk.frames[f], &b = back.frames[f];
+      worst_deg =
+          std::max(worst_deg, to_deg((turn * a.rotations[0]).angularDistance(b.rotations[0])));
+      for (int i = 1; i < character().size(); ++i)
+        worst_deg = std::max(worst_deg, to_deg(a.rotations[i].angularDistance(b.rotations[i])));
+      const Vec3 travel = turn * (a.root_position - walk.frames[0].root_position);
+      ASSERT_LT((travel - (b.root_position - back.frames[0].root_position)).norm(), 0.005)
+          << layout.name << " frame " << f;
+    }
+    EXPECT_LE(worst_deg, 1.0) << layout.name;
+    std::printf("%s: worst joint angle difference %.2e deg\n", layout.name.c_str(), worst_deg);
+    const FootContacts c = detect_foot_contacts(character(), back);
+    EXPECT_EQ(c.left, contacts.left) << layout.name;
+    EXPECT_EQ(c.right, contacts.right) << layout.name;
+  }
+}
+
+// Twist bones carry part of the twist: a map that used the segment's first joint would be off.
+TEST(Retarget, TwistBonesAreFoldedIntoTheirBody) {
+  const Motion walk = load_motion_bvh(character(), test::project_data("base_walk.bvh"));
+  const test::FixtureLayout layout = test::four_spine_layout();
+  const BvhClip clip = test::fixture_clip(layout, walk);
+  const JointMap map = detect_joint_map(character(), clip, "four_spine");
+  EXPECT_EQ(map.entry("upper_arm_l").source, "Character1_LeftArmRoll");
+  EXPECT_EQ(map.entry("upper_arm_l").source_bone_start, "Character1_LeftArm");
+  EXPECT_EQ(map.entry("upper_arm_l").source_bone_end, "Character1_LeftForeArm");
+  EXPECT_EQ(map.entry("forearm_r").source, "Character1_RightForeArmRoll");
+  EXPECT_EQ(map.entry("forearm_r").source_bone_end, "Character1_RightHand");
 }
 
 TEST(Resample, HalvesTheRateAndInterpolates) {
