@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "bvh/bvh.h"
+#include "bvh/bvh_import.h"
 #include "core/error.h"
 #include "input/blazepose.h"
 #include "input/keraal.h"
@@ -87,6 +88,10 @@ void fuzz_bvh(std::string_view bytes) {
       if (static_cast<int>(frame.size()) != clip.channel_count())
         broken_promise("bvh: a frame with the wrong number of values");
     parse_bvh(std::string(bytes), "fuzz.bvh", {0.01, 'z'});
+    // the skeleton map and the unit and up-axis guesses on whatever parses
+    const BvhImport in = import_bvh(std::string(bytes), "fuzz.bvh");
+    if (in.map.pelvis < 0 || in.map.head < 0 || in.map.mapped().size() != 14)
+      broken_promise("bvh: a skeleton map without all 14 bodies");
   });
 }
 

@@ -228,9 +228,11 @@ class Mapper {
     const BvhLimb &la = map_.arms[kL], &ra = map_.arms[kR];
     if (ll.upper >= 0 && rl.upper >= 0) {
       map_.pelvis = forced("pelvis") >= 0 ? forced("pelvis") : common_ancestor(ll.upper, rl.upper);
+      need(map_.pelvis, "pelvis");  // legs under two roots meet nowhere
     }
     if (la.upper >= 0 && ra.upper >= 0) {
       map_.chest = forced("chest") >= 0 ? forced("chest") : common_ancestor(la.upper, ra.upper);
+      need(map_.chest, "chest");
     }
     if (map_.pelvis >= 0 && map_.chest >= 0 && map_.chest != map_.pelvis &&
         is_ancestor(map_.pelvis, map_.chest)) {
@@ -288,6 +290,11 @@ class Mapper {
       bone(map_.legs[s].upper, map_.legs[s].middle, "the thigh");
       bone(map_.legs[s].middle, map_.legs[s].end, "the shin");
       bone(map_.arms[s].upper, map_.arms[s].middle, "the upper arm");
+      const BvhLimb& arm = map_.arms[s];
+      const Vec3 wrist =
+          arm.end >= 0 ? rest[arm.end] : Vec3(rest[arm.middle] + clip_.joints[arm.middle].end_site);
+      if (!((wrist - rest[arm.middle]).norm() > 0))
+        refuse("the forearm from " + quoted(name(arm.middle)) + " has no length");
     }
   }
 
@@ -440,6 +447,13 @@ std::vector<std::pair<std::string, int>> BvhSkeletonMap::mapped() const {
 BvhSkeletonMap map_bvh_skeleton(const BvhClip& clip, const std::string& source,
                                 const BvhNameTable* table) {
   if (clip.joints.empty()) throw InputError(source, 0, "no joints to map");
+  // the hierarchy walks below need parents before children (as every read clip has)
+  for (size_t j = 0; j < clip.joints.size(); ++j) {
+    const int p = clip.joints[j].parent;
+    if (p >= static_cast<int>(j) || p < -1)
+      throw InputError(source, 0,
+                       "joint " + quoted(clip.joints[j].name) + " has no earlier parent");
+  }
   return Mapper(clip, source, table).run();
 }
 
