@@ -7,6 +7,7 @@ void add_commands(CLI::App& app) {
   add_demo_command(app);
   add_base_walk_command(app);
   add_walk_command(app);
+  add_robustness_command(app);
   add_render_command(app);
   add_tune_command(app);
   add_optimize_command(app);

@@ -11,6 +11,7 @@ void add_reference_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_base_walk_command(CLI::App& app);
 void add_walk_command(CLI::App& app);
+void add_robustness_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);

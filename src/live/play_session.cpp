@@ -104,7 +104,8 @@ void PlaySession::tick(const PersonFrame* input, const std::function<void()>& mi
   // θ for the P of the last edit (one frame behind: the edit runs inside the controller)
   theta_ = theta_source_.at(p_);
   const double before_step_ms = ms_since(t0);
-  const WalkerFrame f = walker_.step(theta_, mid_frame);
+  last_frame_ = walker_.step(theta_, mid_frame);
+  const WalkerFrame& f = last_frame_;
   if (input) stats_.add_latency(before_step_ms + f.control_ms);
 
   if (person_ && weight_ >= 1.0) {

@@ -86,6 +86,8 @@ class PlaySession {
   bool calibrated() const { return calibration_.has_value(); }
   const std::optional<Calibration>& calibration() const { return calibration_; }
   const PlayStats& stats() const { return stats_; }
+  // what the walker's last frame did (a fall's reason, torque-limit hits); before a fall's reset
+  const WalkerFrame& last_frame() const { return last_frame_; }
   const Walker& walker() const { return walker_; }
   Walker& walker() { return walker_; }
   const ModulationParams& p() const { return p_; }  // P_cur, clamped to the grid
@@ -113,6 +115,7 @@ class PlaySession {
   ModulationParams p_, p_raw_;  // P_cur clamped / as measured (from the last edit)
   Theta theta_ = baseline_theta();
   PlayStats stats_;
+  WalkerFrame last_frame_;
 };
 
 }  // namespace kw

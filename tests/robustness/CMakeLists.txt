@@ -1,0 +1,1 @@
+kw_add_test(robustness_test DEPS kw_robustness)
