@@ -18,6 +18,7 @@ namespace {
 struct RobustnessArgs {
   WalkArgs walk;
   int threads = 0;  // ≤ 0: every hardware thread
+  SuiteConfig config = default_suite_config();
 };
 
 void print_table(const SuiteSummary& s) {
@@ -33,11 +34,11 @@ void print_table(const SuiteSummary& s) {
                 r.skipped ? r.skip_reason.c_str() : r.fall_reason.c_str());
   std::printf(
       "\n%d cases: %d walked, %d fell, %d skipped; max push (N) forward %.0f, back %.0f, "
-      "left %.0f, right %.0f; torque peak %.0f N m, p99 %.0f N m, %ld limit hits; "
-      "%.1f s on %d threads\n",
+      "left %.0f, right %.0f; torque peak %.0f N m, p99 %.0f N m (walked cases: %.0f, %.0f), "
+      "%ld limit hits; %.1f s on %d threads\n",
       s.cases, s.walked, s.fell, s.skipped, s.max_push_n.at("forward"), s.max_push_n.at("back"),
       s.max_push_n.at("left"), s.max_push_n.at("right"), s.peak_torque_nm, s.p99_torque_nm,
-      s.torque_limit_hits, s.seconds, s.threads);
+      s.walked_peak_torque_nm, s.walked_p99_torque_nm, s.torque_limit_hits, s.seconds, s.threads);
 }
 
 void run_robustness(const RobustnessArgs& a) {
@@ -60,7 +61,7 @@ void run_robustness(const RobustnessArgs& a) {
     world.table =
         std::make_shared<const ParamTable>(read_param_table_for(a.walk.params, world.skeleton));
 
-  const std::vector<SuiteCase> cases = make_suite_cases(default_suite_config());
+  const std::vector<SuiteCase> cases = make_suite_cases(a.config);
   const SuiteSummary s = run_suite(world, cases, a.threads);
   if (!a.walk.json) {
     std::printf("robustness suite: %s, P=(%g, %g, %g)%s, θ %s, Kt %g, heading gain %g\n\n",
@@ -93,6 +94,11 @@ void add_robustness_command(CLI::App& app) {
       "the standard robustness suite: long walk, offsets, pushes, contacts, upper body, CMU walk");
   add_walk_options(cmd, args->walk);
   cmd->add_option("--threads", args->threads, "cases in parallel (default: every core)");
+  cmd->add_option("--cmu", args->config.cmu_reference_file,
+                  "the CMU walk for the reference case (default: the shared data folder's)");
+  cmd->add_option("--performance", args->config.performance_file,
+                  "the performance that drives the upper body (default: "
+                  "data/performances/mixed.csv)");
   cmd->add_flag("--json", args->walk.json, "print only the JSON summary line");
   cmd->callback([args] { run_robustness(*args); });
 }

@@ -26,19 +26,23 @@ SuiteSummary summarize(std::vector<CaseResult> results, const std::vector<SuiteC
     throw std::invalid_argument("summarize: one result per case is needed");
   SuiteSummary s;
   s.cases = static_cast<int>(results.size());
-  std::vector<double> steps;
+  std::vector<double> steps, walked_steps;
   for (const CaseResult& r : results) {
-    if (r.skipped)
+    if (r.skipped) {
       ++s.skipped;
-    else if (r.fell)
+    } else if (r.fell) {
       ++s.fell;
-    else
+    } else {
       ++s.walked;
+      s.walked_peak_torque_nm = std::max(s.walked_peak_torque_nm, r.peak_torque_nm);
+      walked_steps.insert(walked_steps.end(), r.step_torques.begin(), r.step_torques.end());
+    }
     s.peak_torque_nm = std::max(s.peak_torque_nm, r.peak_torque_nm);
     s.torque_limit_hits += r.torque_limit_hits;
     steps.insert(steps.end(), r.step_torques.begin(), r.step_torques.end());
   }
   s.p99_torque_nm = quantile(std::move(steps), 0.99);
+  s.walked_p99_torque_nm = quantile(std::move(walked_steps), 0.99);
 
   // per direction and force: survived at every phase?
   std::map<std::string, std::map<double, bool>> survived;
@@ -88,6 +92,8 @@ nlohmann::json suite_json(const SuiteSummary& s) {
           {"max_push_N", push},
           {"peak_torque_nm", s.peak_torque_nm},
           {"p99_torque_nm", s.p99_torque_nm},
+          {"walked_peak_torque_nm", s.walked_peak_torque_nm},
+          {"walked_p99_torque_nm", s.walked_p99_torque_nm},
           {"torque_limit_hits", s.torque_limit_hits},
           {"seconds", s.seconds},
           {"threads", s.threads},

@@ -26,6 +26,10 @@ struct SuiteSummary {
   // step's largest |τ| (step_torques.h), N m
   double peak_torque_nm = 0.0;
   double p99_torque_nm = 0.0;
+  // the same over the cases that walked their whole length only (a fall ends in torques at the
+  // limit, so the figures above mostly say that something fell)
+  double walked_peak_torque_nm = 0.0;
+  double walked_p99_torque_nm = 0.0;
   long torque_limit_hits = 0;
   double seconds = 0.0;  // wall time of the whole suite
   int threads = 0;
@@ -40,7 +44,8 @@ SuiteSummary run_suite(const SuiteWorld& world, const std::vector<SuiteCase>& ca
 SuiteSummary summarize(std::vector<CaseResult> results, const std::vector<SuiteCase>& cases);
 
 // {"cases", "walked", "fell", "skipped", "max_push_N": {forward, back, left, right},
-//  "peak_torque_nm", "p99_torque_nm", "torque_limit_hits", "seconds", "threads",
+//  "peak_torque_nm", "p99_torque_nm", "walked_peak_torque_nm", "walked_p99_torque_nm",
+//  "torque_limit_hits", "seconds", "threads",
 //  "case_results": [{name, group, length_s, walked_s, fell, fall_reason, skipped, skip_reason,
 //  peak_torque_nm, p99_torque_nm, torque_limit_hits, push_start_s (push cases)}]}
 nlohmann::json suite_json(const SuiteSummary& summary);

@@ -127,7 +127,8 @@ TEST(RobustnessSuite, Deterministic) {
 TEST(RobustnessSuite, JsonHasTheFields) {
   const nlohmann::json j = suite_json(tiny_result());
   for (const char* f : {"cases", "walked", "fell", "skipped", "max_push_N", "peak_torque_nm",
-                        "p99_torque_nm", "torque_limit_hits", "seconds", "case_results"})
+                        "p99_torque_nm", "walked_peak_torque_nm", "walked_p99_torque_nm",
+                        "torque_limit_hits", "seconds", "case_results"})
     EXPECT_TRUE(j.contains(f)) << f;
   for (const char* d : {"forward", "back", "left", "right"})
     EXPECT_TRUE(j["max_push_N"].contains(d)) << d;
