@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/number_list.h"
+#include "core/text_split.h"
 #include "params/idw.h"
 
 #include <cmath>
@@ -31,6 +32,12 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "swing-hip turn toward the start heading, per rad of yaw error (default: the θ "
                   "file's, else 0)");
   cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 2000)");
+  cmd->add_option("--controller", a.controller,
+                  "legacy (today's default), mended (every feed-forward mend of docs/walking.md) "
+                  "or a list of mends: first_frame_rates,stance_foot_weight,extension_rates,"
+                  "start_on_floor; default: the θ file's, else legacy");
+  cmd->add_flag("--zero-feedback", a.zero_feedback,
+                "every feedback gain zero: the reference tracked open loop");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller)");
 }
@@ -62,15 +69,48 @@ ControllerChoice controller_from_json(const nlohmann::json& c, const std::string
   ControllerChoice choice;
   choice.kt = number("kt", 1.0, 1e4);
   choice.heading_gain = number("heading_gain", 0.0, 10.0);
+  if (c.contains("feedforward_mended")) {
+    if (!c["feedforward_mended"].is_boolean())
+      throw InputError(source, 0, where + ".feedforward_mended is not true or false");
+    choice.mended = c["feedforward_mended"].get<bool>();
+  }
   if (only_these)
     for (const auto& [key, value] : c.items())
-      if (key != "kt" && key != "heading_gain")
+      if (key != "kt" && key != "heading_gain" && key != "feedforward_mended")
         throw InputError(source, 0, "unknown " + where + " field '" + key + "'");
   return choice;
 }
 
+FeedforwardMends parse_mends(const std::string& text) {
+  if (text == "legacy") return {};
+  if (text == "mended") return FeedforwardMends::all();
+  // a comma-separated list of single mends, to measure each alone
+  FeedforwardMends m;
+  for (const std::string_view name : split_fields(text, ',')) {
+    if (name == "first_frame_rates")
+      m.first_frame_rates = true;
+    else if (name == "stance_foot_weight")
+      m.stance_foot_weight = true;
+    else if (name == "extension_rates")
+      m.extension_rates = true;
+    else if (name == "start_on_floor")
+      m.start_on_floor = true;
+    else
+      throw InputError("--controller", 0,
+                       "'" + std::string(name) +
+                           "' is not legacy, mended or a mend (first_frame_rates, "
+                           "stance_foot_weight, extension_rates, start_on_floor)");
+  }
+  return m;
+}
+
 void apply_controller(const ControllerChoice& choice, double kt, double heading_gain,
-                      RolloutOptions& rollout) {
+                      RolloutOptions& rollout, const std::string& controller) {
+  if (controller.empty())
+    rollout.controller.mends =
+        choice.mended.value_or(false) ? FeedforwardMends::all() : FeedforwardMends{};
+  else
+    rollout.controller.mends = parse_mends(controller);
   if (kt > 0)
     rollout.gains = TrackingGains::critically_damped(kt);
   else if (choice.kt)
@@ -82,7 +122,10 @@ void apply_controller(const ControllerChoice& choice, double kt, double heading_
 }
 
 nlohmann::json controller_json(const RolloutOptions& rollout) {
-  return {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
+  nlohmann::json j = {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
+  // only a mended controller says so, so legacy θ files and tables stay byte for byte the same
+  if (rollout.controller.mends.any()) j["feedforward_mended"] = true;
+  return j;
 }
 
 ThetaFile read_theta_file(const std::string& path) {
@@ -129,7 +172,8 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   }
   if (a.torque_limit > 0)
     w.rollout.hybrid.ball_torque_limit = w.rollout.hybrid.hinge_torque_limit = a.torque_limit;
-  apply_controller(file.controller, a.kt, a.heading_gain, w.rollout);
+  apply_controller(file.controller, a.kt, a.heading_gain, w.rollout, a.controller);
+  if (a.zero_feedback) w.theta = Theta::from_array({});
   if (!a.trace.empty()) {
     auto out = std::make_shared<std::ofstream>(a.trace);
     if (!*out) throw InputError(a.trace, 0, "cannot write the trace");
