@@ -57,19 +57,21 @@ void run_robustness(const RobustnessArgs& a) {
   world.mirror = a.walk.mirror;
   world.theta = w.theta;
   world.rollout = w.rollout;
-  if (!a.walk.params.empty())
+  // the table's blend at each case's P, unless every gain is zeroed (--zero-feedback)
+  if (!a.walk.params.empty() && !a.walk.zero_feedback)
     world.table =
         std::make_shared<const ParamTable>(read_param_table_for(a.walk.params, world.skeleton));
 
   const std::vector<SuiteCase> cases = make_suite_cases(a.config);
   const SuiteSummary s = run_suite(world, cases, a.threads);
   if (!a.walk.json) {
-    std::printf("robustness suite: %s, P=(%g, %g, %g)%s, θ %s, Kt %g, heading gain %g\n\n",
+    std::printf("robustness suite: %s, P=(%g, %g, %g)%s, θ %s%s, controller %s\n\n",
                 w.reference_name.c_str(), w.p.x, w.p.y, w.p.z, a.walk.mirror ? ", mirrored" : "",
                 !a.walk.params.empty()       ? ("table " + a.walk.params).c_str()
                 : !a.walk.theta_file.empty() ? a.walk.theta_file.c_str()
                                              : "baseline",
-                w.rollout.gains.kt, w.rollout.controller.heading_gain);
+                a.walk.zero_feedback ? " (feedback zeroed)" : "",
+                controller_json(w.rollout).dump().c_str());
     print_table(s);
     return;
   }
