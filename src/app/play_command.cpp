@@ -67,14 +67,6 @@ std::unique_ptr<FileSource> open_source(const Skeleton& skeleton, const std::str
   return std::make_unique<FileSource>(read_performance(input, format, bvh), loop);
 }
 
-BvhImportOptions bvh_options(const PlayArgs& a) {
-  BvhImportOptions o;
-  if (!a.bvh_unit.empty()) o.length_scale = parse_bvh_unit(a.bvh_unit, "--unit");
-  if (!a.bvh_up.empty()) o.up_axis = parse_bvh_up_axis(a.bvh_up, "--up");
-  o.map_path = a.bvh_map;
-  return o;
-}
-
 // whether `name` may be sent in a control message (docs/protocol.md, "Names")
 bool control_name(const std::string& name) {
   return !name.empty() && name.size() <= 64 && name[0] != '.' &&
@@ -173,7 +165,9 @@ void run_play(const PlayArgs& a) {
 
   const InputFormat format = parse_input_format(a.format, "--format");
   std::unique_ptr<FileSource> file;
-  if (!live) file = open_source(skeleton, a.input, format, a.loop, bvh_options(a));
+  if (!live)
+    file = open_source(skeleton, a.input, format, a.loop,
+                       parse_bvh_import_options(a.bvh_unit, a.bvh_up, a.bvh_map));
   const auto source_name = [&] {
     return live ? std::string("ws") : file->performance().format + ":" + file->performance().source;
   };

@@ -26,14 +26,6 @@ struct ReferenceArgs {
   std::string unit, up, map;  // how to read the BVH file (empty: guessed, none)
 };
 
-BvhImportOptions import_options(const ReferenceArgs& a) {
-  BvhImportOptions o;
-  if (!a.unit.empty()) o.length_scale = parse_bvh_unit(a.unit, "--unit");
-  if (!a.up.empty()) o.up_axis = parse_bvh_up_axis(a.up, "--up");
-  o.map_path = a.map;
-  return o;
-}
-
 // how the file was read: units, up axis, the layout and which joint each body follows
 void add_mapping(nlohmann::json& j, const MotionImport& in) {
   j["unit"] = bvh_unit_name(in.units.length_scale);
@@ -54,7 +46,7 @@ void run_reference(const ReferenceArgs& a) {
   const std::string path = a.input.empty() ? default_base_walk_path() : a.input;
   std::optional<MotionImport> imported;
   if (!a.input.empty() || std::filesystem::exists(path))
-    imported = import_motion_bvh(sk, path, {}, import_options(a));
+    imported = import_motion_bvh(sk, path, {}, parse_bvh_import_options(a.unit, a.up, a.map));
   const Motion base = imported ? imported->motion : load_base_walk(sk);
   const ModulationParams p = parse_p(a.p);
   const bool modulated = p.x != 0 || p.y != 0 || p.z != 0;

@@ -93,4 +93,13 @@ char parse_bvh_up_axis(const std::string& text, const std::string& option) {
   throw InputError(option, 0, "'" + text + "' is not an up axis (y or z)");
 }
 
+BvhImportOptions parse_bvh_import_options(const std::string& unit, const std::string& up,
+                                          const std::string& map) {
+  BvhImportOptions o;
+  if (!unit.empty()) o.length_scale = parse_bvh_unit(unit, "--unit");
+  if (!up.empty()) o.up_axis = parse_bvh_up_axis(up, "--up");
+  o.map_path = map;
+  return o;
+}
+
 }  // namespace kw

@@ -38,5 +38,8 @@ std::string bvh_unit_name(double length_scale);
 double parse_bvh_unit(const std::string& text, const std::string& option = "--unit");
 // "y" or "z" (either case) for --up; throws InputError naming `option` for anything else.
 char parse_bvh_up_axis(const std::string& text, const std::string& option = "--up");
+// The options from the command line's --unit, --up and --map texts (each empty: guessed, none).
+BvhImportOptions parse_bvh_import_options(const std::string& unit, const std::string& up,
+                                          const std::string& map);
 
 }  // namespace kw
