@@ -1,4 +1,5 @@
-// kinectwalker reference [FILE.bvh] [--P x,y,z] [--mirror] [--out FILE.bvh] [--json]
+// kinectwalker reference [FILE.bvh] [--P x,y,z] [--mirror] [--out FILE.bvh] [--json] [--frames]
+//                        [--support corners|contacts]
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -20,6 +21,9 @@ struct ReferenceArgs {
   bool mirror = false;
   std::string out;
   bool json = false;
+  std::string support = "corners";  // the support polygon: sole corners on the floor, or
+                                    // the kinematically detected feet ("contacts")
+  bool frames = false;  // one JSON line per evaluated frame (the floor's wrench) after the summary
 };
 
 void run_reference(const ReferenceArgs& a) {
@@ -40,7 +44,10 @@ void run_reference(const ReferenceArgs& a) {
   const ReferenceSummary s = summarize_reference(sk, motion, &reference_base);
   nlohmann::json j = to_json(s);
   // whether a body could produce it: the floor's force and centre of pressure by inverse dynamics
-  const ReferenceDynamics dyn = reference_dynamics(sk, motion);
+  ReferenceDynamicsOptions dyn_options;
+  if (a.support == "contacts")
+    dyn_options.support = ReferenceDynamicsOptions::Support::kFootContacts;
+  const ReferenceDynamics dyn = reference_dynamics(sk, motion, dyn_options);
   j.update(to_json(dyn));
   j["source"] = a.input.empty() ? default_base_walk_path() : a.input;
   j["P"] = {p.x, p.y, p.z};
@@ -52,6 +59,8 @@ void run_reference(const ReferenceArgs& a) {
   if (!a.out.empty()) j["written"] = a.out;
   if (a.json) {
     std::cout << j.dump() << "\n";
+    if (a.frames)
+      for (const FloorWrench& w : dyn.wrenches) std::cout << to_json(w).dump() << "\n";
     return;
   }
   std::printf("reference %s: %d frames at %.0f Hz (%.2f s)\n",
@@ -88,6 +97,12 @@ void add_reference_command(CLI::App& app) {
   cmd->add_flag("--mirror", args->mirror, "mirror in the sagittal plane (swap left and right)");
   cmd->add_option("--out", args->out, "write the resulting motion as BVH");
   cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->add_option("--support", args->support,
+                  "support polygon: corners (the sole corners on the floor, default) or contacts "
+                  "(every corner of each foot the kinematic detection puts down)")
+      ->check(CLI::IsMember({"corners", "contacts"}));
+  cmd->add_flag("--frames", args->frames,
+                "with --json: then one JSON line per frame (floor force, COP, contacts, CM)");
   cmd->callback([args] { run_reference(*args); });
 }
 

@@ -103,6 +103,7 @@ ReferenceDynamics reference_dynamics(const Skeleton& sk, const Motion& motion,
     // the root rows: force in the world frame; torque about the root's origin in the root frame
     FloorWrench w;
     w.frame = f;
+    w.com = com[f];
     w.force = Vec3(d->qfrc_inverse[root], d->qfrc_inverse[root + 1], d->qfrc_inverse[root + 2]);
     const Quat root_orientation = motion.frames[f].rotations[0].normalized();
     const Vec3 torque_o =
@@ -118,19 +119,34 @@ ReferenceDynamics reference_dynamics(const Skeleton& sk, const Motion& motion,
       w.free_moment = (torque_o + (o - w.cop).cross(w.force)).z();
     }
 
-    // the support polygon: the sole corners of the feet the kinematic detection puts on the floor
+    // the support polygon: the sole corners on the floor (Support)
     std::vector<Vec2> sole;
     std::vector<Vec2> all_corners;
     for (int side = 0; side < 2; ++side) {
       const int foot = side == 0 ? kFootL : kFootR;
       const auto corners = box_corners(sk, global[f], foot);
-      const bool down = side == 0 ? contacts.left[f] : contacts.right[f];
-      if (down) ++w.feet_in_contact;
+      const auto before = box_corners(sk, global[f - 1], foot);
+      const auto after = box_corners(sk, global[f + 1], foot);
+      const bool detected = side == 0 ? contacts.left[f] : contacts.right[f];
+      bool down = false;
       for (int i = 0; i < 4; ++i) {
         const Vec2 c(corners[i].x(), corners[i].y());
         all_corners.push_back(c);
-        if (down) sole.push_back(c);
+        bool on = detected;
+        if (options.support == ReferenceDynamicsOptions::Support::kSoleCorners) {
+          // the slower of the two neighbouring intervals: a corner that touches down stays put
+          // from then on, one that lifts off was still until then
+          const double speed = std::min(horizontal(corners[i] - before[i]).norm(),
+                                        horizontal(after[i] - corners[i]).norm()) /
+                               dt;
+          on = corners[i].z() <= options.sole_contact_height_m &&
+               speed <= options.sole_contact_speed_mps;
+        }
+        if (on) sole.push_back(c);
+        down = down || on;
       }
+      if (down) ++w.feet_in_contact;
+      (side == 0 ? w.left_down : w.right_down) = down;
     }
     const Vec2 cop2(w.cop.x(), w.cop.y());
     if (w.force.z() > 0) {
@@ -194,6 +210,17 @@ nlohmann::json to_json(const ReferenceDynamics& r) {
           {"cop_outside_share", r.cop_outside_share},
           {"cop_outside_max_m", r.cop_outside_max_m},
           {"friction_needed", r.friction_needed}};
+}
+
+nlohmann::json to_json(const FloorWrench& w) {
+  return {{"frame", w.frame},
+          {"force_n", {w.force.x(), w.force.y(), w.force.z()}},
+          {"cop_m", {w.cop.x(), w.cop.y()}},
+          {"cop_outside_m", w.cop_outside_m},
+          {"cop_inside", w.cop_inside},
+          {"left_down", w.left_down},
+          {"right_down", w.right_down},
+          {"com_m", {w.com.x(), w.com.y(), w.com.z()}}};
 }
 
 }  // namespace kw

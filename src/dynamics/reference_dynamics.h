@@ -28,8 +28,23 @@ struct ReferenceDynamicsOptions {
   // friction_needed only counts frames whose vertical force is at least this share of body
   // weight: near lift-off both forces go to zero and their ratio means nothing
   double friction_min_vertical_bw = 0.2;
-  // which feet are on the floor (motion/foot_contact.h; DESIGN §4's h_ref and v_ref)
+  // which feet are on the floor (motion/foot_contact.h; DESIGN §4's h_ref and v_ref): the steady
+  // steps, and the support polygon if support == kFootContacts
   FootContactOptions contacts;
+  // what the support polygon is made of
+  enum class Support {
+    // the sole corners that touch the floor: a rolling foot supports on its heel or toe edge
+    // only, and a foot counts from the frame its heel touches down to the frame its toe leaves
+    kSoleCorners,
+    // all four sole corners of each foot the kinematic detection puts down (ankle low and slow):
+    // it misses heel strike and push-off, when the ankle moves fast while the foot is down
+    kFootContacts,
+  };
+  Support support = Support::kSoleCorners;
+  double sole_contact_height_m = 0.01;  // kSoleCorners: a corner this low is on the floor, m
+  double sole_contact_speed_mps = 0.3;  // ... if its horizontal speed (the slower of the frame's
+                                        // two intervals) is below this, m/s: a swing foot
+                                        // skimming the floor does not support
 };
 
 // The floor's action on the body at one evaluated frame.
@@ -42,6 +57,8 @@ struct FloorWrench {
   double cop_outside_m = 0.0;  // distance outside the support polygon, m (0 inside); if no
                                // foot is in contact, the distance to the nearest sole corner
   int feet_in_contact = 0;     // 0, 1 or 2
+  bool left_down = false, right_down = false;  // which feet the detection puts on the floor
+  Vec3 com = Vec3::Zero();                     // whole-body centre of mass, m
 };
 
 struct ReferenceDynamics {
@@ -69,5 +86,9 @@ ReferenceDynamics reference_dynamics(const Skeleton& skeleton, const Motion& mot
 // The summary figures (not the per-frame wrenches), field names as in `kinectwalker reference
 // --json`.
 nlohmann::json to_json(const ReferenceDynamics& dynamics);
+
+// One evaluated frame's wrench, contacts and CM (`kinectwalker reference --frames`): to see where
+// and when the centre of pressure leaves the feet.
+nlohmann::json to_json(const FloorWrench& wrench);
 
 }  // namespace kw

@@ -8,6 +8,7 @@
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/leg_ik.h"
+#include "reference/cart_table.h"
 #include "reference/gait_curve.h"
 
 namespace kw {
@@ -17,10 +18,16 @@ Quat rot(const Vec3& axis, double degrees) {
   return Quat(Eigen::AngleAxisd(deg(degrees), axis));
 }
 
-// smooth 0 -> 1 over [0, 1]
+// smooth 0 -> 1 over [0, 1]: zero slope at both ends
 double smoothstep(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return s * s * (3 - 2 * s);
+}
+
+// smooth 0 -> 1 over [0, 1]: zero slope and zero curvature at both ends
+double smootherstep(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (s * (6 * s - 15) + 10);
 }
 
 struct Curves {
@@ -127,6 +134,7 @@ class Stance {
  public:
   Stance(const Skeleton& sk, const GaitDef& gait, int foot, const Quat& strike, const Quat& lift)
       : gait_(gait), strike_(strike), lift_(lift) {
+    ease_ = gait.quintic_blends ? smootherstep : smoothstep;
     const Geom& sole = sk[foot].geom;
     const double heel_x = sole.from.x() - sole.half_size.x();
     const double bottom = sole.from.z() - sole.half_size.z();
@@ -135,8 +143,7 @@ class Stance {
   }
 
   Quat foot_orientation(double ph) const {
-    if (ph < gait_.foot_flat)
-      return strike_.slerp(smoothstep(ph / gait_.foot_flat), Quat::Identity());
+    if (ph < gait_.foot_flat) return strike_.slerp(ease_(ph / gait_.foot_flat), Quat::Identity());
     if (ph < gait_.heel_rise) return Quat::Identity();
     // the heel rises slowly in terminal stance and fast in pre-swing, once the other foot is
     // down (Perry & Burnfield ch. 4): ease in with the cube
@@ -157,8 +164,9 @@ class Stance {
 
  private:
   const GaitDef& gait_;
-  Quat strike_, lift_;  // the curves' foot orientations at heel strike and toe-off
-  Vec3 heel_, ball_;    // pivots in the foot frame
+  Quat strike_, lift_;      // the curves' foot orientations at heel strike and toe-off
+  Vec3 heel_, ball_;        // pivots in the foot frame
+  double (*ease_)(double);  // the heel rocker's blend (GaitDef::quintic_blends)
 };
 
 }  // namespace
@@ -270,6 +278,7 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
   Harmonics correction;
   Vec3 extra_stride = Vec3::Zero();
   double swing_lift = 0.0;
+  double print_shift = 0.0;  // m along x, the footprints' offset for cm_from_cop
   const auto root = [&](double k) {
     double d = 0.0;
     const int w = gait.drop_smoothing_frames;
@@ -295,16 +304,18 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     }
     Vec3 f = sum / count;
     f.z() = flat;
+    f.x() += print_shift;
     return f;
   };
 
   // the swing foot's lift: none at toe-off, all of it from the end of the lift fade to the start
   // of the landing, none again at heel strike
+  const auto ease = gait.quintic_blends ? smootherstep : smoothstep;
   const auto lift_window = [&](double ph) {
     if (ph < gait.toe_off) return 0.0;
-    if (ph < gait.toe_off + gait.lift_fade) return smoothstep((ph - gait.toe_off) / gait.lift_fade);
+    if (ph < gait.toe_off + gait.lift_fade) return ease((ph - gait.toe_off) / gait.lift_fade);
     if (ph < gait.landing) return 1.0;
-    return 1.0 - smoothstep((ph - gait.landing) / (1.0 - gait.landing));
+    return 1.0 - ease((ph - gait.landing) / (1.0 - gait.landing));
   };
 
   // (3) a frame: curves, smoothed root, feet placed by leg IK
@@ -334,7 +345,7 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
                      stance[i].foot_orientation(ph));
       } else if (ph < gait.toe_off + gait.lift_fade) {
         // from the toe-off pose into the curves: the offset at toe-off fades out
-        const double s = smoothstep((ph - gait.toe_off) / gait.lift_fade);
+        const double s = ease((ph - gait.toe_off) / gait.lift_fade);
         const Vec3 offset = stance[i].ankle(gait.toe_off, footprint(i, strike)) -
                             curve_ankle_at(strike + gait.toe_off * per);
         const Quat from_foot = stance[i].foot_orientation(gait.toe_off);
@@ -342,7 +353,7 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
                      from_foot.slerp(s, curve_foot));
       } else if (ph >= gait.landing) {
         // from the curves onto the next heel strike: the offset at heel strike fades in
-        const double s = smoothstep((ph - gait.landing) / (1.0 - gait.landing));
+        const double s = ease((ph - gait.landing) / (1.0 - gait.landing));
         const Vec3 offset =
             stance[i].ankle(0.0, footprint(i, strike + per)) - curve_ankle_at(strike + per);
         solve_leg_ik(sk, p, leg, lifted(curve_ankle + s * offset),
@@ -371,8 +382,18 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     const Vec3 cm_stride = gait.cm_stride_scale * stride;
     const double cycle_s = per / gait.fps;
     const double mean_speed = cm_stride.x() / cycle_s;
+    std::vector<double> cm_forward;  // cm_from_cop: the solved forward CM path over the cycle
+    // the steady forward path (its mean is kept by cm_from_cop)
+    const auto steady_forward = [&](int k) {
+      return pinned_cm[0].x() + cm_stride.x() * phase_of(k - k0) + smooth_cm[0][0].x();
+    };
     const auto cm_target = [&](int k) {
       Vec3 c = pinned_cm[0] + cm_stride * phase_of(k - k0) + evaluate(smooth_cm, k, per);
+      if (!cm_forward.empty()) {
+        c.x() = cm_forward[((k - k0) % per + per) % per];
+        c.z() -= gait.cm_height_margin;
+        return c;
+      }
       // forward speed v (1 - e cos(4 pi (phase - slowest))): slowest at both mid-stances
       c.x() -= gait.cm_forward_speed_variation * mean_speed * cycle_s / (4 * kPi) *
                std::sin(4 * kPi * (phase_of(k) - gait.cm_slowest_phase));
@@ -388,12 +409,86 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     correction.assign(gait.cm_root_harmonics + 1, {Vec3::Zero(), Vec3::Zero()});
     const double mid_swing_from = gait.toe_off + (1.0 - gait.toe_off) / 3.0;
     const double mid_swing_to = gait.toe_off + 2.0 * (1.0 - gait.toe_off) / 3.0;
+    // cm_from_cop: the support along x at frame k, the x range of the sole edges on the floor
+    // (the heel edge in the heel rocker, the front edge in the forefoot rocker, the whole sole
+    // when flat; the feet point along +x), less cop_edge_margin
+    const Geom& sole = sk[legs[0].foot].geom;
+    const double heel_x = sole.from.x() - sole.half_size.x();
+    const double toe_x = heel_x + 2 * sole.half_size.x();
+    const auto support = [&](int k) {
+      double lo = 1e9, hi = -1e9;
+      for (int i = 0; i < 2; ++i) {
+        const double ph = leg_phase(i, k);
+        if (ph >= gait.toe_off) continue;
+        const double print_x = footprint(i, strike_frame(i, k)).x();
+        lo = std::min(lo, print_x + (ph < gait.heel_rise ? heel_x : toe_x));
+        hi = std::max(hi, print_x + (ph < gait.foot_flat ? heel_x : toe_x));
+      }
+      lo += gait.cop_edge_margin;
+      hi -= gait.cop_edge_margin;
+      if (lo > hi) lo = hi = 0.5 * (lo + hi);
+      return std::pair(lo, hi);
+    };
+    const double mass = sk.total_mass();
     for (int it = 0; it < gait.cm_iterations; ++it) {
+      // this pass's frames k0 - 1 .. k0 + per (the ends for central differences)
+      std::vector<GlobalPose> global(per + 2);
+      std::vector<Pose> poses(per + 2);
+      for (int k = -1; k <= per; ++k) {
+        poses[k + 1] = frame_at(k0 + k);
+        global[k + 1] = forward_kinematics(sk, poses[k + 1]);
+      }
+      if (gait.cm_from_cop) {
+        // the CM's height and vertical acceleration and the angular-momentum rate of this pass;
+        // the forward path whose cart-table COP is the desired one
+        CartTableCycle cycle;
+        cycle.dt = 1.0 / gait.fps;
+        cycle.advance = cm_stride.x();
+        std::vector<Vec3> cm(per + 2);
+        for (int k = 0; k < per + 2; ++k) cm[k] = whole_body_com(sk, global[k]);
+        const double dt2 = cycle.dt * cycle.dt;
+        for (int k = 1; k <= per; ++k) {
+          const Vec3 cm_acc = (cm[k + 1] - 2 * cm[k] + cm[k - 1]) / dt2;
+          cycle.height.push_back(cm[k].z());
+          cycle.vertical_acceleration.push_back(cm_acc.z());
+          if (!gait.cop_angular_momentum) continue;
+          // L' about the CM of point-mass segments: sum m_i (r_i - c) x (a_i - a_c)
+          Vec3 rate = Vec3::Zero();
+          for (int b = 0; b < sk.size(); ++b) {
+            const Vec3 r = body_com(sk, global[k], b);
+            const Vec3 a =
+                (body_com(sk, global[k + 1], b) - 2 * r + body_com(sk, global[k - 1], b)) / dt2;
+            rate += sk[b].mass * (r - cm[k]).cross(a - cm_acc);
+          }
+          cycle.moment_rate.push_back(-rate.y() / mass);
+        }
+        // the footprints follow the root, so the solved path's mean position cannot be chased
+        // (the feet would move with it): the mean stays the steady path's, and the footprints
+        // move by the difference instead, to where the COP path needs them
+        // the COP this pass has, moved into the support where it is outside: where it is inside
+        // the path stays as it is, elsewhere it changes as little as the cart table allows
+        std::vector<double> cm_x(per);
+        for (int k = 0; k < per; ++k) cm_x[k] = cm[k + 1].x();
+        cycle.cop = cart_table_cop(cycle, cm_x);
+        for (int k = 0; k < per; ++k) {
+          const auto [lo, hi] = support(k0 + k);
+          cycle.cop[k] = std::clamp(cycle.cop[k], lo, hi);
+        }
+        std::vector<double> solved = solve_cart_table(cycle);
+        double mean_solved = 0.0, mean_target = 0.0;
+        for (int k = 0; k < per; ++k) {
+          mean_solved += solved[k] / per;
+          mean_target += steady_forward(k0 + k) / per;
+        }
+        for (double& x : solved) x += mean_target - mean_solved;
+        print_shift += mean_target - mean_solved;
+        cm_forward = solved;
+      }
       std::vector<Vec3> error(per);
       double lift_needed = -1e9;
       for (int k = 0; k < per; ++k) {
-        const Pose p = frame_at(k0 + k);
-        error[k] = cm_target(k0 + k) - whole_body_com(sk, forward_kinematics(sk, p));
+        const Pose& p = poses[k + 1];
+        error[k] = cm_target(k0 + k) - whole_body_com(sk, global[k + 1]);
         for (int i = 0; i < 2; ++i) {
           const double ph = leg_phase(i, k0 + k);
           if (ph < mid_swing_from || ph > mid_swing_to) continue;

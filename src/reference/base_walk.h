@@ -75,6 +75,20 @@ struct GaitDef {
   int cm_iterations = 40;          // fixed-point iterations of the root solve
   double swing_clearance = 0.0;    // m, the swing foot's lowest sole corner above the floor in
                                    // mid-swing (the middle third of the swing); 0: no lift
+  // the swing blends (lift fade, landing, lift window) and the heel rocker ease with the quintic
+  // smootherstep, whose acceleration is continuous at both ends, instead of the cubic smoothstep:
+  // the cubic's acceleration jumps at each end, and each jump of the swing leg's acceleration
+  // is a jump of the angular-momentum rate that throws the centre of pressure off the foot
+  bool quintic_blends = false;
+  // the forward CM path solved so that the centre of pressure stays under the feet (the
+  // cart-table model with the motion's angular momentum, reference/cart_table.h): each pass's
+  // COP is moved into the support where it lies outside it (along x: the heel edge in the heel
+  // rocker, the front edge, which is all that touches the floor, from heel rise to toe-off, the
+  // whole sole when flat, both feet in double support) and the CM path solved for it
+  bool cm_from_cop = false;
+  double cop_edge_margin = 0.005;    // m the COP keeps inside the support's edges
+  bool cop_angular_momentum = true;  // with the current pass's rate of angular momentum about
+                                     // the CM (segments as point masses), else the CM alone
 
   // sagittal joint angles of one leg, degrees; flexion / dorsiflexion positive
   Keys hip = {{0.00, 30},  {0.10, 27}, {0.20, 20}, {0.30, 11}, {0.40, 2},  {0.50, -8},
