@@ -9,10 +9,10 @@
 
 #include "character/character.h"
 #include "character/mjcf.h"
-#include "dynamics/support_polygon.h"
 #include "kinematics/center_of_mass.h"
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
+#include "kinematics/support_polygon.h"
 #include "motion/steps.h"
 #include "sim/mujoco_model.h"
 

@@ -8,6 +8,7 @@
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/leg_ik.h"
+#include "kinematics/support_polygon.h"
 #include "reference/cart_table.h"
 #include "reference/gait_curve.h"
 
@@ -18,16 +19,10 @@ Quat rot(const Vec3& axis, double degrees) {
   return Quat(Eigen::AngleAxisd(deg(degrees), axis));
 }
 
-// smooth 0 -> 1 over [0, 1]: zero slope at both ends
+// smooth 0 -> 1 over [0, 1]
 double smoothstep(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return s * s * (3 - 2 * s);
-}
-
-// smooth 0 -> 1 over [0, 1]: zero slope and zero curvature at both ends
-double smootherstep(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * s * (s * (6 * s - 15) + 10);
 }
 
 struct Curves {
@@ -134,7 +129,6 @@ class Stance {
  public:
   Stance(const Skeleton& sk, const GaitDef& gait, int foot, const Quat& strike, const Quat& lift)
       : gait_(gait), strike_(strike), lift_(lift) {
-    ease_ = gait.quintic_blends ? smootherstep : smoothstep;
     const Geom& sole = sk[foot].geom;
     const double heel_x = sole.from.x() - sole.half_size.x();
     const double bottom = sole.from.z() - sole.half_size.z();
@@ -143,7 +137,8 @@ class Stance {
   }
 
   Quat foot_orientation(double ph) const {
-    if (ph < gait_.foot_flat) return strike_.slerp(ease_(ph / gait_.foot_flat), Quat::Identity());
+    if (ph < gait_.foot_flat)
+      return strike_.slerp(smoothstep(ph / gait_.foot_flat), Quat::Identity());
     if (ph < gait_.heel_rise) return Quat::Identity();
     // the heel rises slowly in terminal stance and fast in pre-swing, once the other foot is
     // down (Perry & Burnfield ch. 4): ease in with the cube
@@ -164,9 +159,8 @@ class Stance {
 
  private:
   const GaitDef& gait_;
-  Quat strike_, lift_;      // the curves' foot orientations at heel strike and toe-off
-  Vec3 heel_, ball_;        // pivots in the foot frame
-  double (*ease_)(double);  // the heel rocker's blend (GaitDef::quintic_blends)
+  Quat strike_, lift_;  // the curves' foot orientations at heel strike and toe-off
+  Vec3 heel_, ball_;    // pivots in the foot frame
 };
 
 }  // namespace
@@ -310,12 +304,11 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
 
   // the swing foot's lift: none at toe-off, all of it from the end of the lift fade to the start
   // of the landing, none again at heel strike
-  const auto ease = gait.quintic_blends ? smootherstep : smoothstep;
   const auto lift_window = [&](double ph) {
     if (ph < gait.toe_off) return 0.0;
-    if (ph < gait.toe_off + gait.lift_fade) return ease((ph - gait.toe_off) / gait.lift_fade);
+    if (ph < gait.toe_off + gait.lift_fade) return smoothstep((ph - gait.toe_off) / gait.lift_fade);
     if (ph < gait.landing) return 1.0;
-    return 1.0 - ease((ph - gait.landing) / (1.0 - gait.landing));
+    return 1.0 - smoothstep((ph - gait.landing) / (1.0 - gait.landing));
   };
 
   // (3) a frame: curves, smoothed root, feet placed by leg IK
@@ -345,15 +338,16 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
                      stance[i].foot_orientation(ph));
       } else if (ph < gait.toe_off + gait.lift_fade) {
         // from the toe-off pose into the curves: the offset at toe-off fades out
-        const double s = ease((ph - gait.toe_off) / gait.lift_fade);
-        const Vec3 offset = stance[i].ankle(gait.toe_off, footprint(i, strike)) -
-                            curve_ankle_at(strike + gait.toe_off * per);
+        const double s = smoothstep((ph - gait.toe_off) / gait.lift_fade);
+        const Vec3 print = footprint(i, strike);
+        const Vec3 offset =
+            stance[i].ankle(gait.toe_off, print) - curve_ankle_at(strike + gait.toe_off * per);
+        Vec3 target = curve_ankle + (1.0 - s) * offset;
         const Quat from_foot = stance[i].foot_orientation(gait.toe_off);
-        solve_leg_ik(sk, p, leg, lifted(curve_ankle + (1.0 - s) * offset),
-                     from_foot.slerp(s, curve_foot));
+        solve_leg_ik(sk, p, leg, lifted(target), from_foot.slerp(s, curve_foot));
       } else if (ph >= gait.landing) {
         // from the curves onto the next heel strike: the offset at heel strike fades in
-        const double s = ease((ph - gait.landing) / (1.0 - gait.landing));
+        const double s = smoothstep((ph - gait.landing) / (1.0 - gait.landing));
         const Vec3 offset =
             stance[i].ankle(0.0, footprint(i, strike + per)) - curve_ankle_at(strike + per);
         solve_leg_ik(sk, p, leg, lifted(curve_ankle + s * offset),
@@ -382,15 +376,12 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     const Vec3 cm_stride = gait.cm_stride_scale * stride;
     const double cycle_s = per / gait.fps;
     const double mean_speed = cm_stride.x() / cycle_s;
-    std::vector<double> cm_forward;  // cm_from_cop: the solved forward CM path over the cycle
-    // the steady forward path (its mean is kept by cm_from_cop)
-    const auto steady_forward = [&](int k) {
-      return pinned_cm[0].x() + cm_stride.x() * phase_of(k - k0) + smooth_cm[0][0].x();
-    };
+    std::vector<double> cm_solved[2];  // cm_from_cop: the solved CM path over the cycle, x and y
     const auto cm_target = [&](int k) {
       Vec3 c = pinned_cm[0] + cm_stride * phase_of(k - k0) + evaluate(smooth_cm, k, per);
-      if (!cm_forward.empty()) {
-        c.x() = cm_forward[((k - k0) % per + per) % per];
+      if (!cm_solved[0].empty()) {
+        for (int axis = 0; axis < 2; ++axis)
+          c[axis] = cm_solved[axis][((k - k0) % per + per) % per];
         c.z() -= gait.cm_height_margin;
         return c;
       }
@@ -409,25 +400,24 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     correction.assign(gait.cm_root_harmonics + 1, {Vec3::Zero(), Vec3::Zero()});
     const double mid_swing_from = gait.toe_off + (1.0 - gait.toe_off) / 3.0;
     const double mid_swing_to = gait.toe_off + 2.0 * (1.0 - gait.toe_off) / 3.0;
-    // cm_from_cop: the support along x at frame k, the x range of the sole edges on the floor
-    // (the heel edge in the heel rocker, the front edge in the forefoot rocker, the whole sole
-    // when flat; the feet point along +x), less cop_edge_margin
-    const Geom& sole = sk[legs[0].foot].geom;
-    const double heel_x = sole.from.x() - sole.half_size.x();
-    const double toe_x = heel_x + 2 * sole.half_size.x();
+    // cm_from_cop: the support polygon at frame k, from the walk's construction: the sole
+    // corners on the floor of each stance footprint (the heel edge in the heel rocker, the front
+    // edge in the forefoot rocker, all four when flat; a flat foot is aligned with the world)
     const auto support = [&](int k) {
-      double lo = 1e9, hi = -1e9;
+      std::vector<Vec2> corners;
       for (int i = 0; i < 2; ++i) {
         const double ph = leg_phase(i, k);
         if (ph >= gait.toe_off) continue;
-        const double print_x = footprint(i, strike_frame(i, k)).x();
-        lo = std::min(lo, print_x + (ph < gait.heel_rise ? heel_x : toe_x));
-        hi = std::max(hi, print_x + (ph < gait.foot_flat ? heel_x : toe_x));
+        const Vec3 print = footprint(i, strike_frame(i, k));
+        const Geom& g = sk[legs[i].foot].geom;
+        for (const double sx : {-1.0, 1.0}) {
+          if ((sx < 0 && ph >= gait.heel_rise) || (sx > 0 && ph < gait.foot_flat)) continue;
+          for (const double sy : {-1.0, 1.0})
+            corners.emplace_back(print.x() + g.from.x() + sx * g.half_size.x(),
+                                 print.y() + g.from.y() + sy * g.half_size.y());
+        }
       }
-      lo += gait.cop_edge_margin;
-      hi -= gait.cop_edge_margin;
-      if (lo > hi) lo = hi = 0.5 * (lo + hi);
-      return std::pair(lo, hi);
+      return convex_hull(corners);
     };
     const double mass = sk.total_mass();
     for (int it = 0; it < gait.cm_iterations; ++it) {
@@ -440,49 +430,62 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
       }
       if (gait.cm_from_cop) {
         // the CM's height and vertical acceleration and the angular-momentum rate of this pass;
-        // the forward path whose cart-table COP is the desired one
-        CartTableCycle cycle;
-        cycle.dt = 1.0 / gait.fps;
-        cycle.advance = cm_stride.x();
+        // along x and y, the path whose cart-table COP is the no-force COP moved into the
+        // support (GaitDef::cm_from_cop)
+        CartTableCycle along[2];  // x, y
+        along[0].advance = cm_stride.x();
+        along[1].advance = cm_stride.y();
         std::vector<Vec3> cm(per + 2);
         for (int k = 0; k < per + 2; ++k) cm[k] = whole_body_com(sk, global[k]);
-        const double dt2 = cycle.dt * cycle.dt;
+        const double dt = 1.0 / gait.fps;
+        std::vector<double> cm_along[2];
         for (int k = 1; k <= per; ++k) {
-          const Vec3 cm_acc = (cm[k + 1] - 2 * cm[k] + cm[k - 1]) / dt2;
-          cycle.height.push_back(cm[k].z());
-          cycle.vertical_acceleration.push_back(cm_acc.z());
-          if (!gait.cop_angular_momentum) continue;
+          const Vec3 cm_acc = (cm[k + 1] - 2 * cm[k] + cm[k - 1]) / (dt * dt);
           // L' about the CM of point-mass segments: sum m_i (r_i - c) x (a_i - a_c)
           Vec3 rate = Vec3::Zero();
-          for (int b = 0; b < sk.size(); ++b) {
-            const Vec3 r = body_com(sk, global[k], b);
-            const Vec3 a =
-                (body_com(sk, global[k + 1], b) - 2 * r + body_com(sk, global[k - 1], b)) / dt2;
-            rate += sk[b].mass * (r - cm[k]).cross(a - cm_acc);
+          if (gait.cop_angular_momentum)
+            for (int b = 0; b < sk.size(); ++b) {
+              const Vec3 r = body_com(sk, global[k], b);
+              const Vec3 a =
+                  (body_com(sk, global[k + 1], b) - 2 * r + body_com(sk, global[k - 1], b)) /
+                  (dt * dt);
+              rate += sk[b].mass * (r - cm[k]).cross(a - cm_acc);
+            }
+          for (int axis = 0; axis < 2; ++axis) {
+            along[axis].dt = dt;
+            along[axis].height.push_back(cm[k].z());
+            along[axis].vertical_acceleration.push_back(cm_acc.z());
+            // p_x moves back with L'_y, p_y forward with L'_x (cart_table.h)
+            along[axis].moment_rate.push_back((axis == 0 ? -rate.y() : rate.x()) / mass);
+            cm_along[axis].push_back(cm[k][axis]);
           }
-          cycle.moment_rate.push_back(-rate.y() / mass);
         }
-        // the footprints follow the root, so the solved path's mean position cannot be chased
-        // (the feet would move with it): the mean stays the steady path's, and the footprints
-        // move by the difference instead, to where the COP path needs them
-        // the COP this pass has, moved into the support where it is outside: where it is inside
-        // the path stays as it is, elsewhere it changes as little as the cart table allows
-        std::vector<double> cm_x(per);
-        for (int k = 0; k < per; ++k) cm_x[k] = cm[k + 1].x();
-        cycle.cop = cart_table_cop(cycle, cm_x);
+        // the COP that needs no horizontal force: below the CM, shifted by the moment
+        for (int axis = 0; axis < 2; ++axis)
+          for (int k = 0; k < per; ++k)
+            along[axis].cop.push_back(cm_along[axis][k] +
+                                      along[axis].moment_rate[k] /
+                                          (along[axis].vertical_acceleration[k] + kGravity));
         for (int k = 0; k < per; ++k) {
-          const auto [lo, hi] = support(k0 + k);
-          cycle.cop[k] = std::clamp(cycle.cop[k], lo, hi);
+          const Vec2 p = nearest_inside(support(k0 + k), Vec2(along[0].cop[k], along[1].cop[k]),
+                                        gait.cop_edge_margin);
+          along[0].cop[k] = p.x();
+          along[1].cop[k] = p.y();
         }
-        std::vector<double> solved = solve_cart_table(cycle);
-        double mean_solved = 0.0, mean_target = 0.0;
-        for (int k = 0; k < per; ++k) {
-          mean_solved += solved[k] / per;
-          mean_target += steady_forward(k0 + k) / per;
+        // the footprints follow the root, so the solved path's mean position along x cannot be
+        // chased (the feet would move with it): the mean stays the current target's, and the
+        // footprints move by the difference instead, to where the COP path needs them; along y
+        // the mean stays put
+        Vec3 target_mean = Vec3::Zero();
+        for (int k = 0; k < per; ++k) target_mean += cm_target(k0 + k) / per;
+        for (int axis = 0; axis < 2; ++axis) {
+          std::vector<double> solved = solve_cart_table(along[axis]);
+          double shift = target_mean[axis];
+          for (int k = 0; k < per; ++k) shift -= solved[k] / per;
+          for (double& x : solved) x += shift;
+          if (axis == 0) print_shift += shift;
+          cm_solved[axis] = solved;
         }
-        for (double& x : solved) x += mean_target - mean_solved;
-        print_shift += mean_target - mean_solved;
-        cm_forward = solved;
       }
       std::vector<Vec3> error(per);
       double lift_needed = -1e9;
@@ -516,9 +519,17 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
 GaitDef plausible_gait() {
   GaitDef g;
   g.root_path = GaitDef::RootPath::kCentreOfMass;
-  g.swing_clearance = 0.028;  // m: 2.5 cm in mid-swing (issue 16) with a few mm to spare
-  g.cm_stride_scale = 1.03;   // 1.19 -> 1.23 m/s at the same cadence (DESIGN §4: 1.2-1.4)
+  g.swing_clearance = 0.03;  // m: 2.5 cm in mid-swing (issue 16) with a few mm to spare
+  g.cm_stride_scale = 1.03;  // 1.19 -> 1.23 m/s at the same cadence (DESIGN §4: 1.2-1.4)
   g.cm_height_margin = 0.005;
+  g.cm_from_cop = true;  // the CM path keeps the COP under the feet
+  // the centre of pressure keeps 1 cm inside the support's edges (the solve models the segments
+  // as point masses; reference_dynamics has their inertia)
+  g.cop_edge_margin = 0.01;
+  // the swing leg leaves toe-off over 13 % of the cycle rather than 12 %: a shorter fade jerks
+  // the leg, and its angular-momentum rate throws the COP off the feet (longer ones bend the
+  // swing knee past the norms' ~65 degrees)
+  g.lift_fade = 0.13;
   return g;
 }
 

@@ -28,7 +28,8 @@
 // stance pinning and the swing blends are the same construction on the solved root; the swing
 // foot's lowest sole corner is lifted (leg IK, a smooth window over the swing) so that it clears
 // the floor by swing_clearance in mid-swing. data/base_walk.bvh stays the kPinnedPivots walk, bit
-// for bit; plausible_gait() gives the settings of data/base_walk_plausible.bvh.
+// for bit; plausible_gait() gives the settings of data/base_walk_plausible.bvh, whose CM path is
+// then solved once more so that the centre of pressure stays under the feet (cm_from_cop).
 #pragma once
 
 #include <utility>
@@ -75,16 +76,14 @@ struct GaitDef {
   int cm_iterations = 40;          // fixed-point iterations of the root solve
   double swing_clearance = 0.0;    // m, the swing foot's lowest sole corner above the floor in
                                    // mid-swing (the middle third of the swing); 0: no lift
-  // the swing blends (lift fade, landing, lift window) and the heel rocker ease with the quintic
-  // smootherstep, whose acceleration is continuous at both ends, instead of the cubic smoothstep:
-  // the cubic's acceleration jumps at each end, and each jump of the swing leg's acceleration
-  // is a jump of the angular-momentum rate that throws the centre of pressure off the foot
-  bool quintic_blends = false;
-  // the forward CM path solved so that the centre of pressure stays under the feet (the
-  // cart-table model with the motion's angular momentum, reference/cart_table.h): each pass's
-  // COP is moved into the support where it lies outside it (along x: the heel edge in the heel
-  // rocker, the front edge, which is all that touches the floor, from heel rise to toe-off, the
-  // whole sole when flat, both feet in double support) and the CM path solved for it
+  // the CM path (forward and lateral) solved so that the centre of pressure stays under the feet
+  // (the cart-table model with the motion's angular momentum, reference/cart_table.h): each
+  // pass takes the COP that would need no horizontal force (below the CM, shifted by the
+  // angular-momentum rate), moves it into the support polygon where it lies outside (the heel
+  // edge in the heel rocker, the front edge, all that touches the floor, from heel rise to
+  // toe-off, the whole sole when flat; both feet in double support) and solves the CM path for
+  // it, so the CM accelerates only where the feet make it; the footprints shift along x with the
+  // solved path's mean (they follow the root, so the mean cannot be chased)
   bool cm_from_cop = false;
   double cop_edge_margin = 0.005;    // m the COP keeps inside the support's edges
   bool cop_angular_momentum = true;  // with the current pass's rate of angular momentum about

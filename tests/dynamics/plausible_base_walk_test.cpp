@@ -32,11 +32,13 @@ TEST(PlausibleBaseWalk, FloorForcesAreAPersons) {
   EXPECT_LT(r.friction_needed, 0.3);
 }
 
-// Not met yet, so not asserted: the centre of pressure lies outside the support polygon in about
-// two thirds of the frames (cop_outside_share 0.69, up to 0.44 m behind or ahead of the stance
-// foot). The CM path is prescribed without regard to where the feet are, and the motion's rate of
-// angular momentum moves the COP by up to ~0.3 m; a CM path solved from a COP path under the feet
-// (ZMP-style, including the angular momentum) is the next step.
+// The centre of pressure stays under the feet: the support polygon is the sole corners on the
+// floor (reference_dynamics.h), so a foot rolling on its heel or front edge supports only there.
+TEST(PlausibleBaseWalk, CentreOfPressureStaysUnderTheFeet) {
+  const ReferenceDynamics& r = dynamics();
+  EXPECT_LE(r.cop_outside_share, 0.05);
+  EXPECT_LE(r.cop_outside_max_m, 0.02);
+}
 
 }  // namespace
 }  // namespace kw

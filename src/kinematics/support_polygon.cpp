@@ -1,4 +1,4 @@
-#include "dynamics/support_polygon.h"
+#include "kinematics/support_polygon.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,15 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+Vec2 nearest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+  return a + t * ab;
+}
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  return (p - nearest_on_segment(p, a, b)).norm();
 }
 
 }  // namespace
@@ -56,6 +60,31 @@ double distance_outside(const std::vector<Vec2>& hull, const Vec2& p) {
     nearest = std::min(nearest, distance_to_segment(p, a, b));
   }
   return inside ? 0.0 : nearest;
+}
+
+Vec2 nearest_inside(const std::vector<Vec2>& hull, const Vec2& p, double margin) {
+  if (hull.empty()) return p;
+  const size_t n = hull.size();
+  Vec2 centroid = Vec2::Zero();
+  for (const Vec2& v : hull) centroid += v / static_cast<double>(n);
+  if (n == 1) return hull[0];
+  bool inside = n >= 3;
+  Vec2 nearest = hull[0];
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& a = hull[i];
+    const Vec2& b = hull[(i + 1) % n];
+    if (cross(a, b, p) < 0) inside = false;
+    const Vec2 q = nearest_on_segment(p, a, b);
+    if ((p - q).norm() < best) {
+      best = (p - q).norm();
+      nearest = q;
+    }
+  }
+  if (inside || best < 1e-12) return p;
+  const Vec2 in = centroid - nearest;
+  const double d = in.norm();
+  return d > 0 ? Vec2(nearest + std::min(margin, 0.5 * d) * in / d) : nearest;
 }
 
 }  // namespace kw

@@ -20,4 +20,9 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> points);
 // distance to it. An empty hull gives infinity.
 double distance_outside(const std::vector<Vec2>& hull, const Vec2& p);
 
+// `p` if it lies inside the convex polygon `hull` (or on it, for a segment or a point); else the
+// nearest point of the hull moved `margin` towards the hull's centroid (at most halfway there),
+// so that it lies inside rather than on the edge. An empty hull gives p.
+Vec2 nearest_inside(const std::vector<Vec2>& hull, const Vec2& p, double margin = 0.0);
+
 }  // namespace kw
