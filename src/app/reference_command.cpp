@@ -1,5 +1,5 @@
 // kinectwalker reference [FILE.bvh] [--unit U] [--up y|z] [--map FILE.json] [--P x,y,z] [--mirror]
-//                        [--out FILE.bvh] [--json]
+//                        [--out FILE.bvh] [--json] [--frames] [--support corners|contacts]
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -24,6 +24,9 @@ struct ReferenceArgs {
   std::string out;
   bool json = false;
   std::string unit, up, map;  // how to read the BVH file (empty: guessed, none)
+  std::string support = "corners";  // the support polygon: sole corners on the floor, or
+                                    // the kinematically detected feet ("contacts")
+  bool frames = false;  // one JSON line per evaluated frame (the floor's wrench) after the summary
 };
 
 // how the file was read: units, up axis, the layout and which joint each body follows
@@ -63,7 +66,10 @@ void run_reference(const ReferenceArgs& a) {
   const ReferenceSummary s = summarize_reference(sk, motion, &reference_base);
   nlohmann::json j = to_json(s);
   // whether a body could produce it: the floor's force and centre of pressure by inverse dynamics
-  const ReferenceDynamics dyn = reference_dynamics(sk, motion);
+  ReferenceDynamicsOptions dyn_options;
+  if (a.support == "contacts")
+    dyn_options.support = ReferenceDynamicsOptions::Support::kFootContacts;
+  const ReferenceDynamics dyn = reference_dynamics(sk, motion, dyn_options);
   j.update(to_json(dyn));
   j["source"] = a.input.empty() ? default_base_walk_path() : a.input;
   j["P"] = {p.x, p.y, p.z};
@@ -76,6 +82,8 @@ void run_reference(const ReferenceArgs& a) {
   if (imported) add_mapping(j, *imported);
   if (a.json) {
     std::cout << j.dump() << "\n";
+    if (a.frames)
+      for (const FloorWrench& w : dyn.wrenches) std::cout << to_json(w).dump() << "\n";
     return;
   }
   std::printf("reference %s: %d frames at %.0f Hz (%.2f s)\n",
@@ -126,6 +134,12 @@ void add_reference_command(CLI::App& app) {
   cmd->add_flag("--mirror", args->mirror, "mirror in the sagittal plane (swap left and right)");
   cmd->add_option("--out", args->out, "write the resulting motion as BVH");
   cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->add_option("--support", args->support,
+                  "support polygon: corners (the sole corners on the floor, default) or contacts "
+                  "(every corner of each foot the kinematic detection puts down)")
+      ->check(CLI::IsMember({"corners", "contacts"}));
+  cmd->add_flag("--frames", args->frames,
+                "with --json: then one JSON line per frame (floor force, COP, contacts, CM)");
   cmd->callback([args] { run_reference(*args); });
 }
 

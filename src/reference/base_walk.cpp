@@ -8,6 +8,8 @@
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
 #include "kinematics/leg_ik.h"
+#include "kinematics/support_polygon.h"
+#include "reference/cart_table.h"
 #include "reference/gait_curve.h"
 
 namespace kw {
@@ -270,6 +272,7 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
   Harmonics correction;
   Vec3 extra_stride = Vec3::Zero();
   double swing_lift = 0.0;
+  double print_shift = 0.0;  // m along x, the footprints' offset for cm_from_cop
   const auto root = [&](double k) {
     double d = 0.0;
     const int w = gait.drop_smoothing_frames;
@@ -295,6 +298,7 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     }
     Vec3 f = sum / count;
     f.z() = flat;
+    f.x() += print_shift;
     return f;
   };
 
@@ -335,11 +339,12 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
       } else if (ph < gait.toe_off + gait.lift_fade) {
         // from the toe-off pose into the curves: the offset at toe-off fades out
         const double s = smoothstep((ph - gait.toe_off) / gait.lift_fade);
-        const Vec3 offset = stance[i].ankle(gait.toe_off, footprint(i, strike)) -
-                            curve_ankle_at(strike + gait.toe_off * per);
+        const Vec3 print = footprint(i, strike);
+        const Vec3 offset =
+            stance[i].ankle(gait.toe_off, print) - curve_ankle_at(strike + gait.toe_off * per);
+        Vec3 target = curve_ankle + (1.0 - s) * offset;
         const Quat from_foot = stance[i].foot_orientation(gait.toe_off);
-        solve_leg_ik(sk, p, leg, lifted(curve_ankle + (1.0 - s) * offset),
-                     from_foot.slerp(s, curve_foot));
+        solve_leg_ik(sk, p, leg, lifted(target), from_foot.slerp(s, curve_foot));
       } else if (ph >= gait.landing) {
         // from the curves onto the next heel strike: the offset at heel strike fades in
         const double s = smoothstep((ph - gait.landing) / (1.0 - gait.landing));
@@ -371,8 +376,15 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     const Vec3 cm_stride = gait.cm_stride_scale * stride;
     const double cycle_s = per / gait.fps;
     const double mean_speed = cm_stride.x() / cycle_s;
+    std::vector<double> cm_solved[2];  // cm_from_cop: the solved CM path over the cycle, x and y
     const auto cm_target = [&](int k) {
       Vec3 c = pinned_cm[0] + cm_stride * phase_of(k - k0) + evaluate(smooth_cm, k, per);
+      if (!cm_solved[0].empty()) {
+        for (int axis = 0; axis < 2; ++axis)
+          c[axis] = cm_solved[axis][((k - k0) % per + per) % per];
+        c.z() -= gait.cm_height_margin;
+        return c;
+      }
       // forward speed v (1 - e cos(4 pi (phase - slowest))): slowest at both mid-stances
       c.x() -= gait.cm_forward_speed_variation * mean_speed * cycle_s / (4 * kPi) *
                std::sin(4 * kPi * (phase_of(k) - gait.cm_slowest_phase));
@@ -388,12 +400,98 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
     correction.assign(gait.cm_root_harmonics + 1, {Vec3::Zero(), Vec3::Zero()});
     const double mid_swing_from = gait.toe_off + (1.0 - gait.toe_off) / 3.0;
     const double mid_swing_to = gait.toe_off + 2.0 * (1.0 - gait.toe_off) / 3.0;
+    // cm_from_cop: the support polygon at frame k, from the walk's construction: the sole
+    // corners on the floor of each stance footprint (the heel edge in the heel rocker, the front
+    // edge in the forefoot rocker, all four when flat; a flat foot is aligned with the world)
+    const auto support = [&](int k) {
+      std::vector<Vec2> corners;
+      for (int i = 0; i < 2; ++i) {
+        const double ph = leg_phase(i, k);
+        if (ph >= gait.toe_off) continue;
+        const Vec3 print = footprint(i, strike_frame(i, k));
+        const Geom& g = sk[legs[i].foot].geom;
+        for (const double sx : {-1.0, 1.0}) {
+          if ((sx < 0 && ph >= gait.heel_rise) || (sx > 0 && ph < gait.foot_flat)) continue;
+          for (const double sy : {-1.0, 1.0})
+            corners.emplace_back(print.x() + g.from.x() + sx * g.half_size.x(),
+                                 print.y() + g.from.y() + sy * g.half_size.y());
+        }
+      }
+      return convex_hull(corners);
+    };
+    const double mass = sk.total_mass();
     for (int it = 0; it < gait.cm_iterations; ++it) {
+      // this pass's frames k0 - 1 .. k0 + per (the ends for central differences)
+      std::vector<GlobalPose> global(per + 2);
+      std::vector<Pose> poses(per + 2);
+      for (int k = -1; k <= per; ++k) {
+        poses[k + 1] = frame_at(k0 + k);
+        global[k + 1] = forward_kinematics(sk, poses[k + 1]);
+      }
+      if (gait.cm_from_cop) {
+        // the CM's height and vertical acceleration and the angular-momentum rate of this pass;
+        // along x and y, the path whose cart-table COP is the no-force COP moved into the
+        // support (GaitDef::cm_from_cop)
+        CartTableCycle along[2];  // x, y
+        along[0].advance = cm_stride.x();
+        along[1].advance = cm_stride.y();
+        std::vector<Vec3> cm(per + 2);
+        for (int k = 0; k < per + 2; ++k) cm[k] = whole_body_com(sk, global[k]);
+        const double dt = 1.0 / gait.fps;
+        std::vector<double> cm_along[2];
+        for (int k = 1; k <= per; ++k) {
+          const Vec3 cm_acc = (cm[k + 1] - 2 * cm[k] + cm[k - 1]) / (dt * dt);
+          // L' about the CM of point-mass segments: sum m_i (r_i - c) x (a_i - a_c)
+          Vec3 rate = Vec3::Zero();
+          if (gait.cop_angular_momentum)
+            for (int b = 0; b < sk.size(); ++b) {
+              const Vec3 r = body_com(sk, global[k], b);
+              const Vec3 a =
+                  (body_com(sk, global[k + 1], b) - 2 * r + body_com(sk, global[k - 1], b)) /
+                  (dt * dt);
+              rate += sk[b].mass * (r - cm[k]).cross(a - cm_acc);
+            }
+          for (int axis = 0; axis < 2; ++axis) {
+            along[axis].dt = dt;
+            along[axis].height.push_back(cm[k].z());
+            along[axis].vertical_acceleration.push_back(cm_acc.z());
+            // p_x moves back with L'_y, p_y forward with L'_x (cart_table.h)
+            along[axis].moment_rate.push_back((axis == 0 ? -rate.y() : rate.x()) / mass);
+            cm_along[axis].push_back(cm[k][axis]);
+          }
+        }
+        // the COP that needs no horizontal force: below the CM, shifted by the moment
+        for (int axis = 0; axis < 2; ++axis)
+          for (int k = 0; k < per; ++k)
+            along[axis].cop.push_back(cm_along[axis][k] +
+                                      along[axis].moment_rate[k] /
+                                          (along[axis].vertical_acceleration[k] + kGravity));
+        for (int k = 0; k < per; ++k) {
+          const Vec2 p = nearest_inside(support(k0 + k), Vec2(along[0].cop[k], along[1].cop[k]),
+                                        gait.cop_edge_margin);
+          along[0].cop[k] = p.x();
+          along[1].cop[k] = p.y();
+        }
+        // the footprints follow the root, so the solved path's mean position along x cannot be
+        // chased (the feet would move with it): the mean stays the current target's, and the
+        // footprints move by the difference instead, to where the COP path needs them; along y
+        // the mean stays put
+        Vec3 target_mean = Vec3::Zero();
+        for (int k = 0; k < per; ++k) target_mean += cm_target(k0 + k) / per;
+        for (int axis = 0; axis < 2; ++axis) {
+          std::vector<double> solved = solve_cart_table(along[axis]);
+          double shift = target_mean[axis];
+          for (int k = 0; k < per; ++k) shift -= solved[k] / per;
+          for (double& x : solved) x += shift;
+          if (axis == 0) print_shift += shift;
+          cm_solved[axis] = solved;
+        }
+      }
       std::vector<Vec3> error(per);
       double lift_needed = -1e9;
       for (int k = 0; k < per; ++k) {
-        const Pose p = frame_at(k0 + k);
-        error[k] = cm_target(k0 + k) - whole_body_com(sk, forward_kinematics(sk, p));
+        const Pose& p = poses[k + 1];
+        error[k] = cm_target(k0 + k) - whole_body_com(sk, global[k + 1]);
         for (int i = 0; i < 2; ++i) {
           const double ph = leg_phase(i, k0 + k);
           if (ph < mid_swing_from || ph > mid_swing_to) continue;
@@ -421,9 +519,17 @@ Motion synthesize_base_walk(const Skeleton& sk, const GaitDef& gait) {
 GaitDef plausible_gait() {
   GaitDef g;
   g.root_path = GaitDef::RootPath::kCentreOfMass;
-  g.swing_clearance = 0.028;  // m: 2.5 cm in mid-swing (issue 16) with a few mm to spare
-  g.cm_stride_scale = 1.03;   // 1.19 -> 1.23 m/s at the same cadence (DESIGN §4: 1.2-1.4)
+  g.swing_clearance = 0.03;  // m: 2.5 cm in mid-swing (issue 16) with a few mm to spare
+  g.cm_stride_scale = 1.03;  // 1.19 -> 1.23 m/s at the same cadence (DESIGN §4: 1.2-1.4)
   g.cm_height_margin = 0.005;
+  g.cm_from_cop = true;  // the CM path keeps the COP under the feet
+  // the centre of pressure keeps 1 cm inside the support's edges (the solve models the segments
+  // as point masses; reference_dynamics has their inertia)
+  g.cop_edge_margin = 0.01;
+  // the swing leg leaves toe-off over 13 % of the cycle rather than 12 %: a shorter fade jerks
+  // the leg, and its angular-momentum rate throws the COP off the feet (longer ones bend the
+  // swing knee past the norms' ~65 degrees)
+  g.lift_fade = 0.13;
   return g;
 }
 

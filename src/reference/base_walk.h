@@ -28,7 +28,8 @@
 // stance pinning and the swing blends are the same construction on the solved root; the swing
 // foot's lowest sole corner is lifted (leg IK, a smooth window over the swing) so that it clears
 // the floor by swing_clearance in mid-swing. data/base_walk.bvh stays the kPinnedPivots walk, bit
-// for bit; plausible_gait() gives the settings of data/base_walk_plausible.bvh.
+// for bit; plausible_gait() gives the settings of data/base_walk_plausible.bvh, whose CM path is
+// then solved once more so that the centre of pressure stays under the feet (cm_from_cop).
 #pragma once
 
 #include <utility>
@@ -75,6 +76,18 @@ struct GaitDef {
   int cm_iterations = 40;          // fixed-point iterations of the root solve
   double swing_clearance = 0.0;    // m, the swing foot's lowest sole corner above the floor in
                                    // mid-swing (the middle third of the swing); 0: no lift
+  // the CM path (forward and lateral) solved so that the centre of pressure stays under the feet
+  // (the cart-table model with the motion's angular momentum, reference/cart_table.h): each
+  // pass takes the COP that would need no horizontal force (below the CM, shifted by the
+  // angular-momentum rate), moves it into the support polygon where it lies outside (the heel
+  // edge in the heel rocker, the front edge, all that touches the floor, from heel rise to
+  // toe-off, the whole sole when flat; both feet in double support) and solves the CM path for
+  // it, so the CM accelerates only where the feet make it; the footprints shift along x with the
+  // solved path's mean (they follow the root, so the mean cannot be chased)
+  bool cm_from_cop = false;
+  double cop_edge_margin = 0.005;    // m the COP keeps inside the support's edges
+  bool cop_angular_momentum = true;  // with the current pass's rate of angular momentum about
+                                     // the CM (segments as point masses), else the CM alone
 
   // sagittal joint angles of one leg, degrees; flexion / dorsiflexion positive
   Keys hip = {{0.00, 30},  {0.10, 27}, {0.20, 20}, {0.30, 11}, {0.40, 2},  {0.50, -8},
