@@ -23,7 +23,7 @@ struct ReferenceArgs {
   bool mirror = false;
   std::string out;
   bool json = false;
-  std::string unit, up, map;  // how to read the BVH file (empty: guessed, none)
+  std::string unit, up, map;        // how to read the BVH file (empty: guessed, none)
   std::string support = "corners";  // the support polygon: sole corners on the floor, or
                                     // the kinematically detected feet ("contacts")
   bool frames = false;  // one JSON line per evaluated frame (the floor's wrench) after the summary
