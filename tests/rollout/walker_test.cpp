@@ -70,7 +70,9 @@ TEST(Walker, StartVelocityIsTheSecondOrderRate) {
   EXPECT_LT((mended.simulation().root_linear_velocity() - second_order).norm(), 1e-9);
 }
 
-// With every mend off the walker is the legacy one: the same first frames bit for bit.
+// Two walkers from the same inputs take the same steps, bit for bit (STYLE: determinism); that
+// the legacy walk is unchanged by the mends' code is checked by the E of `walk --json` (215.81,
+// docs/walking.md) and the objective tests.
 TEST(Walker, LegacyStepsAreDeterministic) {
   World& w = world();
   const auto ref = raised_walk(0.0);
