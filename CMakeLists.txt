@@ -35,7 +35,9 @@ endif()
 
 # Where the tests find data: the project's own and the shared folder beside the checkout.
 set(KW_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
-set(KW_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data")
+# (a cache variable: a checkout elsewhere, e.g. a git worktree, passes -DKW_SHARED_DATA_DIR=...)
+set(KW_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "the shared recordings the tests read when present (never committed)")
 
 enable_testing()
 add_subdirectory(src)

@@ -7,6 +7,7 @@
 #include "character/mjcf.h"
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
+#include "params/content_hash.h"
 #include "reference/base_walk.h"
 
 namespace kw {
@@ -82,6 +83,27 @@ TEST(Walker, LegacyStepsAreDeterministic) {
     b.step(baseline_theta());
   }
   EXPECT_EQ(a.simulation().qpos(), b.simulation().qpos());
+}
+
+}  // namespace
+}  // namespace kw
+
+namespace kw {
+namespace {
+
+// Box2D-style determinism: the state after 2 s of the default (legacy) walk with the baseline θ,
+// hashed bit for bit. A change that moves any figure of docs/ moves this hash; a refactor must
+// not. (Measured on this project's build: Release, GCC 12, x86-64; if the hash changes on purpose,
+// print the new one with the failure message and update it together with the docs' figures.)
+TEST(Walker, GoldenStateAfterTwoSecondsOfTheDefaultWalk) {
+  World& w = world();
+  Walker walker(w.sk, w.model.get(), raised_walk(0.0), {});
+  for (int k = 0; k < 60; ++k) ASSERT_FALSE(walker.step(baseline_theta()).fell);
+  const Simulation& sim = walker.simulation();
+  std::string bytes(reinterpret_cast<const char*>(sim.data()->qpos),
+                    sizeof(double) * sim.model()->nq);
+  bytes.append(reinterpret_cast<const char*>(sim.data()->qvel), sizeof(double) * sim.model()->nv);
+  EXPECT_EQ(hash_hex(fnv1a_64(bytes)), "3c3208b353a76aba") << "the 2 s state changed";
 }
 
 }  // namespace
