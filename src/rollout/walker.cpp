@@ -30,8 +30,9 @@ void Walker::reset(int start_frame, const Vec3* place, double yaw) {
   Pose next = reference_->frame(start_frame + 1);
   // mended: the start velocity is the central difference about the start frame (the reference
   // extrapolated before frame 0), legacy the forward difference
-  Pose before = start_frame > 0 ? reference_->frame(start_frame - 1)
-                                : extrapolate_before(start, next, reference_->frame(2));
+  Pose before = !mends.first_frame_rates ? start
+                : start_frame > 0        ? reference_->frame(start_frame - 1)
+                                         : extrapolate_before(start, next, reference_->frame(2));
   if (place) {
     // turn about the start pelvis, then move it horizontally onto `place`
     const Quat turn(Eigen::AngleAxisd(yaw, kUp));

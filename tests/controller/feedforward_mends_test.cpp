@@ -6,25 +6,17 @@
 
 #include "character/character.h"
 #include "controller/phase_weights.h"
+#include "controller/test_walk.h"
 #include "controller/walking_controller.h"
 #include "kinematics/forward_kinematics.h"
-#include "reference/base_walk.h"
 
 namespace kw {
 namespace {
 
 constexpr double kDt = 1.0 / 30.0;
 
-const Skeleton& character() {
-  static const Skeleton sk = make_character();
-  return sk;
-}
-
-std::shared_ptr<const ReferenceMotion> walk() {
-  static auto r =
-      std::make_shared<const ReferenceMotion>(character(), synthesize_base_walk(character()));
-  return r;
-}
+using testing::character;
+using testing::walk;
 
 ControllerSettings legacy() {
   return {};

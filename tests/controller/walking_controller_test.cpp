@@ -3,23 +3,15 @@
 #include <gtest/gtest.h>
 
 #include "character/character.h"
+#include "controller/test_walk.h"
 #include "core/error.h"
 #include "kinematics/forward_kinematics.h"
-#include "reference/base_walk.h"
 
 namespace kw {
 namespace {
 
-const Skeleton& character() {
-  static const Skeleton sk = make_character();
-  return sk;
-}
-
-std::shared_ptr<const ReferenceMotion> walk() {
-  static auto r =
-      std::make_shared<const ReferenceMotion>(character(), synthesize_base_walk(character()));
-  return r;
-}
+using testing::character;
+using testing::walk;
 
 // the simulation exactly on the reference at frame k, moving with the reference's velocity
 SimulatedFrame on_reference(int k) {
