@@ -48,19 +48,7 @@ void run_robustness(const RobustnessArgs& a) {
     throw InputError("--push", 0, "the suite applies its own pushes; --push is for walk");
   if (!a.walk.trace.empty()) throw InputError("--trace", 0, "the suite writes no trace");
   WalkSetup w = make_walk_setup(a.walk);
-  SuiteWorld world;
-  world.skeleton = w.skeleton;
-  world.model = std::move(w.model);
-  world.reference = w.reference;
-  world.base_walk = load_base_walk(world.skeleton, a.walk.reference);
-  world.p = w.p;
-  world.mirror = a.walk.mirror;
-  world.theta = w.theta;
-  world.rollout = w.rollout;
-  // the table's blend at each case's P, unless every gain is zeroed (--zero-feedback)
-  if (!a.walk.params.empty() && !a.walk.zero_feedback)
-    world.table =
-        std::make_shared<const ParamTable>(read_param_table_for(a.walk.params, world.skeleton));
+  const SuiteWorld world = make_suite_world(w, a.walk);
 
   const std::vector<SuiteCase> cases = make_suite_cases(a.config);
   const SuiteSummary s = run_suite(world, cases, a.threads);

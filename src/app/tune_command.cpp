@@ -17,6 +17,7 @@
 #include "core/file_io.h"
 #include "optimize/cmaes.h"
 #include "optimize/parallel_evaluation.h"
+#include "robustness/training_suite.h"
 #include "rollout/objective.h"
 
 namespace kw::app {
@@ -33,6 +34,8 @@ struct TuneArgs {
   // the sum, so θ must walk them all (a single deterministic rollout rewards luck)
   std::string also_offsets;
   double half_seconds = 10.0;  // the evaluation's halves (10 s: the paper's 20 s)
+  // also score θ on the training suite (robustness/training_suite.h): offsets, pushes, frictions
+  bool training_suite = false;
 };
 
 void run_tune(const TuneArgs& a) {
@@ -52,10 +55,16 @@ void run_tune(const TuneArgs& a) {
     references.push_back(
         std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
   }
+  // the training suite's world: the same walk and controller, its own copy of the model
+  WalkSetup suite_setup = a.training_suite ? make_walk_setup(a.walk) : WalkSetup{};
+  const SuiteWorld suite = a.training_suite ? make_suite_world(suite_setup, a.walk) : SuiteWorld{};
+  const std::vector<SuiteCase> training =
+      a.training_suite ? training_suite_cases() : std::vector<SuiteCase>{};
   const auto score = [&](const Theta& theta) {
     double E = 0.0;
     for (const auto& ref : references)
       E += evaluate_objective(w.skeleton, w.model.get(), *ref, theta, objective).E;
+    if (!training.empty()) E += training_suite_score(suite, training, theta);
     return E;
   };
 
@@ -105,7 +114,8 @@ void run_tune(const TuneArgs& a) {
                       {"start_E", start_E},
                       {"references", references.size()},
                       {"E_all_references", kept_start ? start_E : cma.best_fitness()},
-                      {"kept_start", kept_start}};
+                      {"kept_start", kept_start},
+                      {"training_suite", a.training_suite}};
   const auto parent = std::filesystem::path(a.out).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   write_file_atomic(a.out, j.dump(2) + "\n");
@@ -128,6 +138,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--also", args->also_offsets,
                   "also score θ on the references at P + each offset (x,y,z;x,y,z;...): E is "
                   "the sum");
+  cmd->add_flag("--training-suite", args->training_suite,
+                "also score θ on the training suite (offsets ±2 cm, 150 N pushes, frictions 0.7 "
+                "and 1.2; not the standard suite's cases): 1000 per fall and the share left");
   cmd->callback([args] { run_tune(*args); });
 }
 

@@ -38,8 +38,35 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "start_on_floor; default: the θ file's, else legacy");
   cmd->add_flag("--zero-feedback", a.zero_feedback,
                 "every feedback gain zero: the reference tracked open loop");
+  cmd->add_option("--stance-height", a.stance_height,
+                  "stance leg for pelvis height: the fraction of the pelvis-height error the "
+                  "stance leg's length corrects (0 off: the reference's knee angle)");
+  cmd->add_flag("--flat-stance-foot", a.flat_stance_foot,
+                "rule 1 aims the stance foot flat on the floor, not at the reference's heel rise");
+  cmd->add_flag("--hold-swing-hip", a.hold_swing_hip,
+                "a step extended past its reference end holds the swing hip's last angle");
+  cmd->add_option("--compliance", a.compliance,
+                  "legs on the floor compliant: apparent inertia of hip, knee, ankle in kg m² and "
+                  "optionally the slow torque's time constant in s (HIP,KNEE,ANKLE[,T]; default "
+                  "off: every joint prescribed)");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller)");
+}
+
+SuiteWorld make_suite_world(WalkSetup& w, const WalkArgs& a) {
+  SuiteWorld world;
+  world.skeleton = w.skeleton;
+  world.model = std::move(w.model);
+  world.reference = w.reference;
+  world.base_walk = load_base_walk(world.skeleton, a.reference);
+  world.p = w.p;
+  world.mirror = a.mirror;
+  world.theta = w.theta;
+  world.rollout = w.rollout;
+  if (!a.params.empty() && !a.zero_feedback)
+    world.table =
+        std::make_shared<const ParamTable>(read_param_table_for(a.params, world.skeleton));
+  return world;
 }
 
 namespace {
@@ -69,14 +96,40 @@ ControllerChoice controller_from_json(const nlohmann::json& c, const std::string
   ControllerChoice choice;
   choice.kt = number("kt", 1.0, 1e4);
   choice.heading_gain = number("heading_gain", 0.0, 10.0);
-  if (c.contains("feedforward_mended")) {
-    if (!c["feedforward_mended"].is_boolean())
-      throw InputError(source, 0, where + ".feedforward_mended is not true or false");
-    choice.mended = c["feedforward_mended"].get<bool>();
+  const auto flag = [&](const char* name) -> std::optional<bool> {
+    if (!c.contains(name)) return std::nullopt;
+    if (!c[name].is_boolean())
+      throw InputError(source, 0, where + "." + name + " is not true or false");
+    return c[name].get<bool>();
+  };
+  choice.mended = flag("feedforward_mended");
+  choice.flat_stance_foot = flag("flat_stance_foot");
+  choice.extension_holds_swing_hip = flag("extension_holds_swing_hip");
+  choice.stance_height_servo = number("stance_height_servo", 0.0, 1.0);
+  if (c.contains("compliance")) {
+    const nlohmann::json& v = c["compliance"];
+    const auto in = [&](size_t i, double lo, double hi) {
+      return v[i].is_number() && v[i].get<double>() >= lo && v[i].get<double>() <= hi;
+    };
+    if (!v.is_array() || v.size() != 4 || !in(0, 0, 1e4) || !in(1, 0, 1e4) || !in(2, 0, 1e4) ||
+        !in(3, 1e-3, 10.0))
+      throw InputError(source, 0,
+                       where +
+                           ".compliance is not [hip, knee, ankle, T] (kg m² in [0, 1e4], s in "
+                           "[0.001, 10])");
+    LegComplianceSettings l;
+    l.hip = v[0].get<double>();
+    l.knee = v[1].get<double>();
+    l.ankle = v[2].get<double>();
+    l.torque_time_constant = v[3].get<double>();
+    l.swing_leg_only = flag("compliance_swing_leg_only").value_or(false);
+    choice.compliance = l;
   }
   if (only_these)
     for (const auto& [key, value] : c.items())
-      if (key != "kt" && key != "heading_gain" && key != "feedforward_mended")
+      if (key != "kt" && key != "heading_gain" && key != "feedforward_mended" &&
+          key != "compliance" && key != "compliance_swing_leg_only" && key != "flat_stance_foot" &&
+          key != "extension_holds_swing_hip" && key != "stance_height_servo")
         throw InputError(source, 0, "unknown " + where + " field '" + key + "'");
   return choice;
 }
@@ -119,12 +172,26 @@ void apply_controller(const ControllerChoice& choice, double kt, double heading_
     rollout.controller.heading_gain = heading_gain;
   else if (choice.heading_gain)
     rollout.controller.heading_gain = *choice.heading_gain;
+  if (choice.compliance) rollout.compliance = *choice.compliance;
+  ControllerSettings& c = rollout.controller;
+  c.flat_stance_foot = choice.flat_stance_foot.value_or(c.flat_stance_foot);
+  c.extension_holds_swing_hip =
+      choice.extension_holds_swing_hip.value_or(c.extension_holds_swing_hip);
+  c.stance_height_servo = choice.stance_height_servo.value_or(c.stance_height_servo);
 }
 
 nlohmann::json controller_json(const RolloutOptions& rollout) {
   nlohmann::json j = {{"kt", rollout.gains.kt}, {"heading_gain", rollout.controller.heading_gain}};
   // only a mended controller says so, so legacy θ files and tables stay byte for byte the same
   if (rollout.controller.mends.any()) j["feedforward_mended"] = true;
+  const LegComplianceSettings& l = rollout.compliance;
+  if (l.enabled()) j["compliance"] = {l.hip, l.knee, l.ankle, l.torque_time_constant};
+  if (l.enabled() && l.swing_leg_only) j["compliance_swing_leg_only"] = true;
+  // the research settings only when on, as the mends
+  const ControllerSettings& c = rollout.controller;
+  if (c.flat_stance_foot) j["flat_stance_foot"] = true;
+  if (c.extension_holds_swing_hip) j["extension_holds_swing_hip"] = true;
+  if (c.stance_height_servo > 0.0) j["stance_height_servo"] = c.stance_height_servo;
   return j;
 }
 
@@ -174,6 +241,10 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
     w.rollout.hybrid.ball_torque_limit = w.rollout.hybrid.hinge_torque_limit = a.torque_limit;
   apply_controller(file.controller, a.kt, a.heading_gain, w.rollout, a.controller);
   if (a.zero_feedback) w.theta = Theta::from_array({});
+  if (!a.compliance.empty()) w.rollout.compliance = parse_leg_compliance(a.compliance);
+  if (a.stance_height >= 0) w.rollout.controller.stance_height_servo = a.stance_height;
+  if (a.flat_stance_foot) w.rollout.controller.flat_stance_foot = true;
+  if (a.hold_swing_hip) w.rollout.controller.extension_holds_swing_hip = true;
   if (!a.trace.empty()) {
     auto out = std::make_shared<std::ofstream>(a.trace);
     if (!*out) throw InputError(a.trace, 0, "cannot write the trace");

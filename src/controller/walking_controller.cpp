@@ -75,8 +75,10 @@ Pose WalkingController::extended_pose(int n) const {
   p.root_position += n * (last.root_position - before.root_position);
   const int stance = swing_side(step_.type) == 0 ? 1 : 0;
   const Leg& held = kLegs[stance];
+  const Leg& swinging = kLegs[1 - stance];
   for (int b = 0; b < skeleton_.size(); ++b) {
     if (b == held.thigh || b == held.shin || b == held.foot) continue;
+    if (b == swinging.thigh && settings_.extension_holds_swing_hip) continue;
     const Quat delta = last.rotations[b] * before.rotations[b].conjugate();
     const Eigen::AngleAxisd aa(delta);
     p.rotations[b] = Quat(Eigen::AngleAxisd(aa.angle() * n, aa.axis())) * last.rotations[b];
@@ -266,9 +268,11 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   // is not servoed at all (docs/walking.md)
   const double s = settings_.stance_ankle_uses_g ? g : h;
   const Vec3 dv_h = dv.x() * f + dv.y() * l, dd_h = dd.x() * f + dd.y() * l;
+  const Quat stance_aim = settings_.flat_stance_foot ? heading_rotation(tg.orientations[st.foot])
+                                                     : tg.orientations[st.foot];
   const Quat stance_foot = exp_rotation(s * th.stance_vel * tilt_axis(dv_h)) *
                            exp_rotation(s * th.stance_pos * tilt_axis(dd_h)) *
-                           sim.global.orientations[st.foot].slerp(g, tg.orientations[st.foot]);
+                           sim.global.orientations[st.foot].slerp(g, stance_aim);
   set_world(target, st.foot,
             sim.global.orientations[st.shin].slerp(settings_.stance_ankle_shin_blend,
                                                    tg.orientations[st.shin]),
@@ -303,6 +307,17 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const double delta = h * (th.swing_height_pos * e + th.swing_height_vel * e_rate) +
                        th.swing_mid_lift * phase_sigma(t);
   status_.swing_lift = delta;
+  if (settings_.stance_height_servo > 0.0) {
+    // the pelvis as high above the stance ankle as the reference's: the ankle moves up in the
+    // target (the leg shortens) by the excess height
+    const GlobalPose cur = forward_kinematics(skeleton_, target);
+    const double want = ref.positions[kPelvis].z() - ref.positions[st.foot].z();
+    const double have = sim.global.positions[kPelvis].z() - sim.global.positions[st.foot].z();
+    const double target_have = cur.positions[kPelvis].z() - cur.positions[st.foot].z();
+    const double lift = settings_.stance_height_servo * (have - want) + (target_have - have);
+    solve_leg_ik(skeleton_, target, st, cur.positions[st.foot] + lift * kUp,
+                 cur.orientations[st.foot]);
+  }
   const GlobalPose now = forward_kinematics(skeleton_, target);
   const Leg& lifted = delta > 0 ? sw : st;
   solve_leg_ik(skeleton_, target, lifted, now.positions[lifted.foot] + std::abs(delta) * kUp,

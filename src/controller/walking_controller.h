@@ -62,6 +62,19 @@ struct ControllerSettings {
   // gain from 0.05 up makes the 20 s evaluation fall at 4.7 s (docs/walking.md), so it is off
   double heading_gain = 0.0;
   double heading_max_turn = 0.2;
+  // stance leg for pelvis height: the stance leg's length is set so that the pelvis stands as high
+  // above the stance ankle as the reference's does, instead of by the reference's knee angle (a
+  // leg placed more upright than the reference's launches the body when its knee extends,
+  // docs/walking.md); 0 off, else the fraction of the height error corrected
+  double stance_height_servo = 0.0;
+  // rule 1 aims the stance foot flat on the floor (the reference's yaw only) instead of at the
+  // reference's orientation: a box foot rolling over its front edge in terminal stance leaves the
+  // body a passive pendulum about that edge (docs/walking.md)
+  bool flat_stance_foot = false;
+  // while a step is extended past its reference end, the swing hip holds its last reference
+  // angle instead of swinging on at constant rate (a late touchdown otherwise carries the foot
+  // ever further forward: the body falls back into a split, docs/walking.md)
+  bool extension_holds_swing_hip = false;
 };
 
 // The legacy controller with every feed-forward mend on.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "live/file_source.h"
 #include "live/play_session.h"
@@ -130,7 +131,7 @@ void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* mod
 
 }  // namespace
 
-CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c) {
+CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c, const Theta* candidate) {
   CaseResult r;
   r.name = c.name;
   r.group = c.group;
@@ -149,10 +150,13 @@ CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c) {
   const mjModel* model = own ? own.get() : w.model.get();
   StepTorques torques;
   if (c.kind == CaseKind::kPerformance) {
+    if (candidate) throw std::invalid_argument("run_suite_case: a performance case takes no θ");
     run_performance(w, c, model, r, torques);
   } else {
     const bool offset = c.p_offset.x != 0.0 || c.p_offset.y != 0.0 || c.p_offset.z != 0.0;
-    const Theta theta = w.table && offset ? blend_theta(*w.table, p) : w.theta;
+    const Theta theta = candidate           ? *candidate
+                        : w.table && offset ? blend_theta(*w.table, p)
+                                            : w.theta;
     run_walk(w, c, model, case_reference(w, c, p), theta, r, torques);
   }
   r.peak_torque_nm = torques.peak();

@@ -51,8 +51,10 @@ struct CaseResult {
   std::vector<double> step_torques;
 };
 
-// Runs `c` in `world`. Thread-safe for distinct cases; deterministic. A missing or unreadable
-// file of the case gives a skipped result with the reason.
-CaseResult run_suite_case(const SuiteWorld& world, const SuiteCase& c);
+// Runs `c` in `world` (with `theta`, if given, in place of the world's θ and table: a tuner's
+// candidate). Thread-safe for distinct cases; deterministic. A missing or unreadable file of the
+// case gives a skipped result with the reason.
+CaseResult run_suite_case(const SuiteWorld& world, const SuiteCase& c,
+                          const Theta* theta = nullptr);
 
 }  // namespace kw

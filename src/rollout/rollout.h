@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controller/walking_controller.h"
+#include "rollout/leg_compliance.h"
 #include "rollout/push.h"
 #include "rollout/tracking_error.h"
 #include "sim/fall_detector.h"
@@ -24,6 +25,7 @@ struct RolloutOptions {
   ControllerSettings controller;
   TrackingGains gains = default_tracking_gains();
   HybridDynamicsOptions hybrid = default_hybrid_dynamics_options();
+  LegComplianceSettings compliance;  // legs on the floor compliant (off by default)
   FallOptions fall = default_fall_options();
   TrackingErrorWeights weights;
   PushSchedule push;                 // none by default

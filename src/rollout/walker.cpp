@@ -19,6 +19,7 @@ Walker::Walker(const Skeleton& skeleton, const mjModel* model,
       sim_(skeleton, model),
       controller_(skeleton, reference_, options.controller),
       dynamics_(sim_, options.hybrid),
+      compliance_(sim_, options.compliance),
       qacc_(model->nv) {
   chest_ = sim_.body_map().body[kChest];
   reset(options.start_frame);
@@ -54,6 +55,7 @@ void Walker::reset(int start_frame, const Vec3* place, double yaw) {
   else
     sim_.reset(start, &next, 1.0 / reference_->fps());
   controller_.reset(start_frame);
+  compliance_.reset();
   frame_ = 0;
   root_prev_ = sim_.root_position();
   push_until_s_ = -1.0;
@@ -131,7 +133,12 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
           (pushed ? push_force_[i] : 0.0);
     if (mid_frame && s == substeps / 2) mid_frame();
     desired_accelerations(sim_, tracking, options_.gains, qacc_);
-    const HybridStepResult step = dynamics_.step(sim_, qacc_);
+    const bool compliant = options_.compliance.enabled();
+    const HybridStepResult step = dynamics_.step(
+        sim_, qacc_,
+        compliant ? &compliance_.before_step(sim_, swing_side(controller_.status().step))
+                  : nullptr);
+    if (compliant) compliance_.after_step(dynamics_.torques(), model_->opt.timestep);
     out.torque_limit_hits += step.torque_limit_hits;
     out.peak_torque = std::max(out.peak_torque, dynamics_.torques().cwiseAbs().maxCoeff());
     out.newton_iterations = std::max(out.newton_iterations, step.newton_iterations);

@@ -72,6 +72,7 @@ class Walker {
   Simulation sim_;
   WalkingController controller_;
   HybridDynamics dynamics_;
+  LegCompliance compliance_;
   Eigen::VectorXd qacc_;
   int chest_ = 0;
   int frame_ = 0;  // control frames since the last reset

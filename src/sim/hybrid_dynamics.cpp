@@ -63,8 +63,10 @@ HybridDynamics::HybridDynamics(const Simulation& sim, const HybridDynamicsOption
   }
   sparse_jacobian_ = mj_isSparse(m);
 
-  // every buffer a step uses, sized once
-  const int nd = static_cast<int>(dynamic_dofs_.size());
+  // every buffer a step uses, sized once (compliant joints join the dynamic DoFs)
+  const int nd = static_cast<int>(dynamic_dofs_.size() + prescribed_dofs_.size());
+  compliant_dofs_.reserve(prescribed_dofs_.size());
+  active_dofs_.reserve(nd);
   M_.resize(nv_, nv_);
   H_.resize(nd, nd);
   r_.resize(nd);
@@ -73,7 +75,8 @@ HybridDynamics::HybridDynamics(const Simulation& sim, const HybridDynamicsOption
   Jc_.resize(6, nd);
   ext_.setZero(nv_);
   tau_.setZero(nv_);
-  ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(nd);
+  ldlt_.reserve(nd + 1);
+  for (int n = 0; n <= nd; ++n) ldlt_.emplace_back(n);
 }
 
 int HybridDynamics::tree_root(int tree) {
@@ -207,13 +210,14 @@ void HybridDynamics::add_elliptic_cone(const mjModel* m, const mjData* d, const 
 }
 
 void HybridDynamics::solve_newton_system(int nd) {
-  // the whole buffers when every dynamic DoF is active (always, without game objects)
+  // one factorisation per system size, each sized once: a step allocates nothing
+  Eigen::LDLT<Eigen::MatrixXd>& ldlt = ldlt_[nd];
   if (nd == H_.rows()) {
-    ldlt_.compute(H_);
-    dq_ = ldlt_.solve(r_);
+    ldlt.compute(H_);
+    dq_ = ldlt.solve(r_);
   } else {
-    ldlt_.compute(H_.topLeftCorner(nd, nd));
-    dq_.head(nd) = ldlt_.solve(r_.head(nd));
+    ldlt.compute(H_.topLeftCorner(nd, nd));
+    dq_.head(nd) = ldlt.solve(r_.head(nd));
   }
 }
 
@@ -239,16 +243,19 @@ void HybridDynamics::build_newton_matrix(const mjModel* m, const mjData* d) {
   }
 }
 
-HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qacc_desired) {
+HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qacc_desired,
+                                      const JointCompliance* compliance) {
   const mjModel* m = sim.model();
   mjData* d = sim.data();
   assert(m->nv == nv_ && qacc_desired.size() == nv_);
+  assert(!compliance || (compliance->inertia.size() == nv_ && compliance->torque.size() == nv_));
   HybridStepResult result;
 
   // position and velocity stages at the current state (DESIGN §6)
   mj_step1(m, d);
   find_coupled_dofs(m, d);
-  const int nd = static_cast<int>(active_dofs_.size());
+  // the free DoFs' first guess below treats every internal DoF as prescribed
+  const int nd_free = static_cast<int>(active_dofs_.size());
   // the one dense inertia of this step
   mj_fullM(m, M_.data(), d->qM);
   accumulate_perturbations(m, d);
@@ -256,15 +263,26 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
   // prescribed accelerations, and the first guess of the free ones:
   // M_dd q̈_d = e_d + f_d − c_d − M_dp q̈_p with the last forward pass's contact force f
   for (int i : prescribed_dofs_) d->qacc[i] = qacc_desired[i];
-  for (int a = 0; a < nd; ++a) {
+  for (int a = 0; a < nd_free; ++a) {
     const int i = active_dofs_[a];
     double rhs = ext_[i] + d->qfrc_constraint[i] - d->qfrc_bias[i] + d->qfrc_passive[i];
     for (int p : prescribed_dofs_) rhs -= M_(i, p) * d->qacc[p];
     r_[a] = rhs;
-    for (int c = 0; c < nd; ++c) H_(a, c) = M_(i, active_dofs_[c]);
+    for (int c = 0; c < nd_free; ++c) H_(a, c) = M_(i, active_dofs_[c]);
   }
-  solve_newton_system(nd);
-  for (int a = 0; a < nd; ++a) d->qacc[active_dofs_[a]] = dq_[a];
+  solve_newton_system(nd_free);
+  for (int a = 0; a < nd_free; ++a) d->qacc[active_dofs_[a]] = dq_[a];
+
+  // compliant joints join the Newton step, starting from their desired acceleration
+  compliant_dofs_.clear();
+  if (compliance)
+    for (int i : prescribed_dofs_)
+      if (compliance->inertia[i] > 0.0) {
+        dynamic_index_[i] = static_cast<int>(active_dofs_.size());
+        active_dofs_.push_back(i);
+        compliant_dofs_.push_back(i);
+      }
+  const int nd = static_cast<int>(active_dofs_.size());
 
   // Newton on the free accelerations: MuJoCo's inverse dynamics, contacts included, must need no
   // force on the dynamic rows (DESIGN §6)
@@ -276,11 +294,14 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
     for (int a = 0; a < nd; ++a) {
       const int i = active_dofs_[a];
       r_[a] = d->qfrc_inverse[i] - ext_[i];
+      if (a >= nd_free)  // a compliant joint: τ̄ + k (q̈_desired − q̈) is its torque
+        r_[a] -= compliance->torque[i] + compliance->inertia[i] * (qacc_desired[i] - d->qacc[i]);
       // written so that a NaN residual counts as not converged
       if (!(std::abs(r_[a]) <= residual)) residual = std::abs(r_[a]);
     }
     if (residual < options_.root_tolerance || iteration == options_.max_newton_iterations) break;
     build_newton_matrix(m, d);
+    for (int a = nd_free; a < nd; ++a) H_(a, a) += compliance->inertia[active_dofs_[a]];
     solve_newton_system(nd);
     for (int a = 0; a < nd; ++a) d->qacc[active_dofs_[a]] -= dq_[a];
     result.newton_iterations = iteration + 1;
@@ -316,6 +337,9 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
     for (int i : active_dofs_) d->qacc_warmstart[i] = d->qacc[i];
   }
   mj_step2(m, d);
+  // the next step's coupled set starts without this step's compliant joints
+  for (int i : compliant_dofs_) dynamic_index_[i] = -1;
+  active_dofs_.resize(nd_free);
   return result;
 }
 

@@ -27,6 +27,16 @@
 // A lagged contact force f does not work: MuJoCo's soft contacts cancel most of a torque whose
 // far side touches the ground within the same step (DESIGN §6, "what is known").
 //
+// Compliant joints (optional, JointCompliance): an internal DoF i may instead obey
+//   τ_i = τ̄_i + k_i (q̈_desired,i − q̈_i),
+// a joint that realises its desired acceleration only as far as an apparent inertia k_i (kg m²)
+// lets it: a sudden load (a heel strike) makes it yield by Δτ / (k_i + its own inertia) instead of
+// passing the load through a rigid chain. τ̄ is the caller's slow torque (the low-passed torque the
+// joint applied, rollout/leg_compliance.h), so at low frequency the joint still tracks exactly.
+// Such a DoF joins the dynamic rows of the Newton step with residual qfrc_inverse_i − e_i − τ_i,
+// whose derivative in q̈_i gains k_i on the diagonal (positive: H stays positive definite); k → ∞
+// is the prescribed joint, k = 0 a joint driven by τ̄ alone.
+//
 // Requirements, checked by the constructor: Euler integration (mj_step2 integrates with Euler,
 // and other integrators' accelerations differ from mj_inverse's) and no joint damping (Euler
 // integrates damping implicitly, which mj_inverse in MuJoCo 2.2.2 does not model). The forward
@@ -66,6 +76,12 @@ inline HybridDynamicsOptions default_hybrid_dynamics_options() {
   return {};
 }
 
+// Per-step compliance of internal joints (see above); nv entries each.
+struct JointCompliance {
+  Eigen::VectorXd inertia;  // k_i, kg m² (0: the DoF is prescribed)
+  Eigen::VectorXd torque;   // τ̄_i, N m
+};
+
 struct HybridStepResult {
   int newton_iterations = 0;   // Newton updates of the root acceleration this step
   double root_residual = 0.0;  // final max |dynamic row of qfrc_inverse − perturbation|, N or N m
@@ -85,7 +101,9 @@ class HybridDynamics {
 
   // One physics step realising `qacc_desired` (nv entries; only the character's internal DoFs are
   // read, see joint_tracking.h). Root rows of qfrc_applied are always exactly zero.
-  HybridStepResult step(Simulation& sim, const Eigen::VectorXd& qacc_desired);
+  // With `compliance`, the DoFs with k_i > 0 obey the compliant law instead.
+  HybridStepResult step(Simulation& sim, const Eigen::VectorXd& qacc_desired,
+                        const JointCompliance* compliance = nullptr);
 
   // the torques applied in the last step (nv entries, zero on the dynamic rows), N m
   const Eigen::VectorXd& torques() const { return tau_; }
@@ -120,6 +138,7 @@ class HybridDynamics {
   int nv_;
   std::vector<int> dynamic_dofs_;     // the root's six and any non-character DoF
   std::vector<int> prescribed_dofs_;  // the character's internal DoFs
+  std::vector<int> compliant_dofs_;   // this step: the internal DoFs with k_i > 0
   // kinematic trees (a body below the world and its descendants): 0 is the character's
   std::vector<int> dof_tree_;                // per DoF: its tree
   std::vector<std::vector<int>> tree_dofs_;  // per tree: its dynamic DoFs
@@ -131,16 +150,17 @@ class HybridDynamics {
   bool sparse_jacobian_;
 
   // scratch
-  // nd: the number of dynamic DoFs; each step uses the leading blocks for its active DoFs
-  RowMatrix M_;          // nv × nv dense inertia (mj_fullM)
-  Eigen::MatrixXd H_;    // nd × nd
-  Eigen::VectorXd r_;    // nd
-  Eigen::VectorXd dq_;   // nd
-  Eigen::VectorXd jd_;   // nd: one constraint row's dynamic columns
-  RowMatrix Jc_;         // 6 × nd: one contact's rows' dynamic columns
-  Eigen::VectorXd ext_;  // nv
-  Eigen::VectorXd tau_;  // nv
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  // nd: the number of dynamic and internal DoFs; each step uses the leading blocks for its
+  // active DoFs
+  RowMatrix M_;                                     // nv × nv dense inertia (mj_fullM)
+  Eigen::MatrixXd H_;                               // nd × nd
+  Eigen::VectorXd r_;                               // nd
+  Eigen::VectorXd dq_;                              // nd
+  Eigen::VectorXd jd_;                              // nd: one constraint row's dynamic columns
+  RowMatrix Jc_;                                    // 6 × nd: one contact's rows' dynamic columns
+  Eigen::VectorXd ext_;                             // nv
+  Eigen::VectorXd tau_;                             // nv
+  std::vector<Eigen::LDLT<Eigen::MatrixXd>> ldlt_;  // per system size
 };
 
 }  // namespace kw

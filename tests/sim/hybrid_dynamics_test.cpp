@@ -239,6 +239,95 @@ TEST(HybridDynamics, RejectsModelsItCannotInvert) {
   EXPECT_THROW(HybridDynamics{w2.simulation()}, std::invalid_argument);
 }
 
+// Compliant joints (JointCompliance): the law τ = τ̄ + k (q̈_desired − q̈) on the loaded legs.
+class CompliantJoints : public ::testing::Test {
+ protected:
+  SimWorld w;
+  Simulation sim = w.simulation();
+  Eigen::VectorXd qacc{w.m()->nv};
+  JointCompliance compliance{Eigen::VectorXd::Zero(w.m()->nv), Eigen::VectorXd::Zero(w.m()->nv)};
+
+  // the DoFs of both legs' hips, knees and ankles
+  std::vector<int> leg_dofs() const {
+    std::vector<int> dofs;
+    for (int b : {kThighL, kShinL, kFootL, kThighR, kShinR, kFootR}) {
+      const int n = w.sk[b].joint == JointType::kBall ? 3 : 1;
+      for (int k = 0; k < n; ++k) dofs.push_back(sim.body_map().dof_adr[b] + k);
+    }
+    return dofs;
+  }
+};
+
+TEST_F(CompliantJoints, AStiffCompliantJointIsThePrescribedOne) {
+  // k far above any inertia: the step is the prescribed one up to k's ratio
+  Simulation prescribed = w.simulation();
+  HybridDynamics hd(sim, unlimited(true)), hd_prescribed(prescribed, unlimited(true));
+  sim.reset(w.moving(0));
+  prescribed.reset(w.moving(0));
+  for (int i : leg_dofs()) compliance.inertia[i] = 1e5;
+  for (int s = 0; s < 300; ++s) {
+    desired_accelerations(prescribed, moving_target(w, prescribed.time()), default_tracking_gains(),
+                          qacc);
+    compliance.torque = hd_prescribed.torques();  // the torque the joints applied last
+    hd_prescribed.step(prescribed, qacc);
+    // the residual's rounding grows with k: looser than the prescribed step's 1e-9
+    ASSERT_LT(hd.step(sim, qacc, &compliance).root_residual, 1e-6) << s;
+    ASSERT_LT(acceleration_error(sim, qacc), 1e-3) << s;
+    expect_root_unforced(sim);
+  }
+  EXPECT_LT((sim.qpos() - prescribed.qpos()).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST_F(CompliantJoints, EachObeysItsLawAndTheRootStaysUnforced) {
+  HybridDynamics hd(sim, unlimited(true));
+  sim.reset(w.moving(0));
+  const std::vector<int> legs = leg_dofs();
+  for (int i : legs) compliance.inertia[i] = 0.5;
+  double worst_deviation = 0.0;
+  for (int s = 0; s < 300; ++s) {
+    desired_accelerations(sim, moving_target(w, sim.time()), default_tracking_gains(), qacc);
+    // a slow torque 20 N m off the one applied: the joints must yield to it
+    compliance.torque = hd.torques();
+    for (int i : legs) compliance.torque[i] += 20.0;
+    const HybridStepResult r = hd.step(sim, qacc, &compliance);
+    ASSERT_TRUE(r.converged) << "step " << s << " residual " << r.root_residual;
+    expect_root_unforced(sim);
+    for (int i : legs) {
+      const double law =
+          compliance.torque[i] + compliance.inertia[i] * (qacc[i] - sim.data()->qacc[i]);
+      ASSERT_NEAR(hd.torques()[i], law, 1e-6) << "DoF " << i << " step " << s;
+      worst_deviation = std::max(worst_deviation, std::abs(sim.data()->qacc[i] - qacc[i]));
+    }
+    // the other joints are still prescribed
+    for (int i : sim.internal_dofs())
+      if (compliance.inertia[i] == 0.0) ASSERT_NEAR(sim.data()->qacc[i], qacc[i], 1e-6) << i;
+  }
+  // the legs did yield: not realised exactly
+  EXPECT_GT(worst_deviation, 1.0);
+}
+
+TEST_F(CompliantJoints, LoadedLegsAroundTheirOwnTorqueStandFiveSeconds) {
+  // τ̄ = the low-passed applied torque (rollout/leg_compliance.h): standing holds. The slow
+  // torque's stiffness is k·Dt/T, so k must be large enough that the ankles hold the body against
+  // gravity's toppling (m g L ≈ 640 N m/rad): k = 0.5, 1 and 2 collapse, 5 sways, 10 stands
+  HybridDynamics hd(sim);
+  sim.reset(w.standing());
+  const TrackingTarget still = static_tracking_target(w.standing());
+  const std::vector<int> legs = leg_dofs();
+  const double k = 10.0;
+  for (int s = 0; s < 4500; ++s) {
+    if (s > 0)
+      for (int i : legs) compliance.inertia[i] = k;
+    desired_accelerations(sim, still, default_tracking_gains(), qacc);
+    ASSERT_TRUE(hd.step(sim, qacc, &compliance).converged) << s;
+    compliance.torque +=
+        (s == 0 ? 1.0 : sim.timestep() / 0.05) * (hd.torques() - compliance.torque);
+  }
+  EXPECT_FALSE(check_fall(sim).fell) << check_fall(sim).text;
+  EXPECT_NEAR(sim.root_position().z(), w.standing().root_position.z(), 0.01);
+  EXPECT_LT(sim.qvel().cwiseAbs().maxCoeff(), 0.05);
+}
+
 TEST(HybridDynamics, AStepAllocatesNoHeapMemory) {
   SimWorld w;
   Simulation sim = w.simulation();
@@ -252,6 +341,19 @@ TEST(HybridDynamics, AStepAllocatesNoHeapMemory) {
     desired_accelerations(sim, target, default_tracking_gains(), qacc);
     hd.step(sim, qacc);
     check_fall(sim);
+  }
+  g_count_allocations = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+
+  // nor with compliant joints (their system size is factorised once, in the constructor)
+  JointCompliance c{Eigen::VectorXd::Zero(w.m()->nv), Eigen::VectorXd::Zero(w.m()->nv)};
+  c.inertia[sim.body_map().dof_adr[kShinL]] = 1.0;
+  hd.step(sim, qacc, &c);
+  g_allocations = 0;
+  g_count_allocations = true;
+  for (int s = 0; s < 100; ++s) {
+    desired_accelerations(sim, target, default_tracking_gains(), qacc);
+    hd.step(sim, qacc, &c);
   }
   g_count_allocations = false;
   EXPECT_EQ(g_allocations.load(), 0);

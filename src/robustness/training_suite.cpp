@@ -1,0 +1,37 @@
+#include "robustness/training_suite.h"
+
+#include <algorithm>
+
+#include "robustness/suite_cases.h"
+
+namespace kw {
+
+std::vector<SuiteCase> training_suite_cases() {
+  SuiteConfig c;
+  c.offset_magnitudes_m = {0.02};
+  c.offset_seconds = 8.0;
+  c.push_forces_n = {150.0};
+  c.push_phases = {0.1, 0.6};
+  c.push_walk_on_s = 3.0;
+  c.frictions = {0.7, 1.2};
+  c.stiffness_factors = {};
+  c.contact_seconds = 8.0;
+  std::vector<SuiteCase> cases;
+  // the long base walk and the upper-body and other-reference cases are the standard suite's
+  for (SuiteCase& s : make_suite_cases(c))
+    if (s.group == "offset" || s.group == "push" || s.group == "contact")
+      cases.push_back(std::move(s));
+  return cases;
+}
+
+double training_suite_score(const SuiteWorld& world, const std::vector<SuiteCase>& cases,
+                            const Theta& theta) {
+  double score = 0.0;
+  for (const SuiteCase& c : cases) {
+    const CaseResult r = run_suite_case(world, c, &theta);
+    if (r.fell) score += 1000.0 * (1.0 + (1.0 - r.walked_s / std::max(r.length_s, 1e-9)));
+  }
+  return score;
+}
+
+}  // namespace kw

@@ -1,0 +1,23 @@
+// A training suite for tuning θ on robustness rather than on one rollout (docs/walking.md,
+// "Tuning on a training suite"). CMA-ES on one deterministic rollout finds θ whose trajectory
+// happens to survive; scoring θ on many perturbed walks rewards feedback that stabilises. The
+// training cases are deliberately not the standard suite's (other offsets, push forces and
+// phases, frictions), so the standard suite stays a test of what the tuning did not see.
+#pragma once
+
+#include <vector>
+
+#include "robustness/case_runner.h"
+
+namespace kw {
+
+// Offsets ±2 cm along each axis (8 s each), a 150 N × 0.2 s push in each direction at phases
+// 0.1 and 0.6 (3 s walked after it), frictions 0.7 and 1.2 (8 s): 16 cases, ~130 s of walking.
+std::vector<SuiteCase> training_suite_cases();
+
+// Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 0 for a case walked
+// to its end: below 1000 only if every case walks; each case walked with `theta`.
+double training_suite_score(const SuiteWorld& world, const std::vector<SuiteCase>& cases,
+                            const Theta& theta);
+
+}  // namespace kw

@@ -1,0 +1,57 @@
+// Compliant legs on the floor (docs/walking.md, "A compliant loaded leg"): while a foot touches
+// the floor, its leg's hip, knee and ankle realise their desired accelerations only through an
+// apparent inertia k (sim/hybrid_dynamics.h, JointCompliance), around the slow torque τ̄ the joint
+// has been applying (its torque low-passed with time constant T). A leg on the floor is otherwise
+// a rigid strut from the floor to the pelvis: a heel strike or a posture one frame off the
+// reference's throws the whole body (the open-loop bounce, docs/walking.md). Swing legs and the
+// upper body stay prescribed.
+#pragma once
+
+#include <string>
+
+#include "character/character.h"
+#include "sim/hybrid_dynamics.h"
+
+namespace kw {
+
+struct LegComplianceSettings {
+  // apparent inertia per joint of a leg on the floor, kg m² (0: prescribed, the default)
+  double hip = 0.0, knee = 0.0, ankle = 0.0;
+  // time constant of τ̄, the low-passed torque the compliant joint yields around, s
+  double torque_time_constant = 0.05;
+  // only the swing leg (the trailing foot still on the floor early in a step), the stance leg
+  // prescribed
+  bool swing_leg_only = false;
+  bool enabled() const { return hip > 0.0 || knee > 0.0 || ankle > 0.0; }
+};
+
+// "HIP,KNEE,ANKLE[,T]" (the command line's --compliance); throws InputError on anything but
+// finite inertias in [0, 1e4] kg m² and 1 ms <= T <= 10 s
+LegComplianceSettings parse_leg_compliance(const std::string& text);
+
+class LegCompliance {
+ public:
+  LegCompliance(const Simulation& sim, const LegComplianceSettings& settings);
+
+  // This physics step's compliance: the legs whose feet touch the floor now (with
+  // swing_leg_only: the swing leg's, `swing` 0 left, 1 right, -1 none).
+  const JointCompliance& before_step(const Simulation& sim, int swing);
+  // τ̄ follows the torques the step applied (every internal DoF, prescribed or not, so a joint
+  // turning compliant starts from its own torque)
+  void after_step(const Eigen::VectorXd& torques, double timestep);
+  void reset();
+
+  const LegComplianceSettings& settings() const { return settings_; }
+
+ private:
+  LegComplianceSettings settings_;
+  JointCompliance compliance_;
+  struct LegDofs {
+    int hip, knee, ankle;  // first DoF of each joint
+    int hip_count, knee_count, ankle_count;
+  };
+  LegDofs legs_[2];
+  bool started_ = false;
+};
+
+}  // namespace kw

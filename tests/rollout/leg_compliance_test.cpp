@@ -1,0 +1,98 @@
+// Compliant legs on the floor (rollout/leg_compliance.h).
+#include "rollout/leg_compliance.h"
+
+#include <gtest/gtest.h>
+
+#include "character/character.h"
+#include "character/mjcf.h"
+#include "core/error.h"
+#include "sim/fall_detector.h"
+#include "sim/mujoco_model.h"
+
+namespace kw {
+namespace {
+
+struct World {
+  Skeleton sk = make_character();
+  ModelPtr model = load_model(make_mjcf(sk));
+};
+
+World& world() {
+  static World w;
+  return w;
+}
+
+TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
+  const LegComplianceSettings s = parse_leg_compliance("2,3,4");
+  EXPECT_EQ(s.hip, 2.0);
+  EXPECT_EQ(s.knee, 3.0);
+  EXPECT_EQ(s.ankle, 4.0);
+  EXPECT_EQ(s.torque_time_constant, 0.05);
+  EXPECT_FALSE(s.swing_leg_only);
+  const LegComplianceSettings t = parse_leg_compliance("1,1,1,0.2,swing");
+  EXPECT_EQ(t.torque_time_constant, 0.2);
+  EXPECT_TRUE(t.swing_leg_only);
+  EXPECT_TRUE(t.enabled());
+  EXPECT_FALSE(LegComplianceSettings{}.enabled());
+  for (const char* bad : {"", "1,2", "1,2,x", "-1,2,3", "1,2,3,0", "1,2,3,20", "1,2,3,4,5"})
+    EXPECT_THROW(parse_leg_compliance(bad), InputError) << bad;
+}
+
+TEST(LegCompliance, OnlyTheLegsOnTheFloorAfterTheFirstStep) {
+  Simulation sim(world().sk, world().model.get());
+  // the soles 1 mm into the floor, so both feet touch
+  Pose standing = Pose::rest(world().sk, Vec3(0, 0, standing_pelvis_height(world().sk) - 0.001));
+  sim.reset(standing);
+  mj_forward(sim.model(), sim.data());
+  ASSERT_TRUE(sim.foot_contact(Side::kLeft).touching);
+  LegComplianceSettings s;
+  s.hip = 1.0;
+  s.knee = 2.0;
+  s.ankle = 3.0;
+  LegCompliance c(sim, s);
+  const BodyMap& map = sim.body_map();
+  // no torque history yet: everything prescribed
+  EXPECT_EQ(c.before_step(sim, -1).inertia.sum(), 0.0);
+  const Eigen::VectorXd torques = Eigen::VectorXd::Constant(sim.model()->nv, 10.0);
+  c.after_step(torques, sim.timestep());
+  const JointCompliance& both = c.before_step(sim, -1);
+  EXPECT_EQ(both.inertia[map.dof_adr[kShinL]], 2.0);
+  EXPECT_EQ(both.inertia[map.dof_adr[kFootR] + 1], 3.0);
+  EXPECT_EQ(both.inertia[map.dof_adr[kThighR] + 2], 1.0);
+  EXPECT_EQ(both.inertia[map.dof_adr[kChest]], 0.0);
+  EXPECT_EQ(both.inertia[map.dof_adr[kPelvis]], 0.0);
+  // τ̄ starts at the first step's torque
+  EXPECT_EQ(both.torque[map.dof_adr[kShinL]], 10.0);
+
+  // the swing leg only: the right one swings
+  s.swing_leg_only = true;
+  LegCompliance swing(sim, s);
+  swing.after_step(torques, sim.timestep());
+  const JointCompliance& one = swing.before_step(sim, 1);
+  EXPECT_EQ(one.inertia[map.dof_adr[kShinL]], 0.0);
+  EXPECT_EQ(one.inertia[map.dof_adr[kShinR]], 2.0);
+
+  // in the air: nothing compliant
+  standing.root_position.z() += 0.2;
+  sim.reset(standing);
+  mj_forward(sim.model(), sim.data());
+  EXPECT_EQ(c.before_step(sim, -1).inertia.sum(), 0.0);
+}
+
+TEST(LegCompliance, TheSlowTorqueLowPassesTheAppliedOne) {
+  Simulation sim(world().sk, world().model.get());
+  LegComplianceSettings s;
+  s.knee = 1.0;
+  s.torque_time_constant = 0.1;
+  LegCompliance c(sim, s);
+  const int nv = sim.model()->nv;
+  c.after_step(Eigen::VectorXd::Zero(nv), 0.01);
+  // a step of 100 N m: after one time constant of 1 ms steps, 1 − (1 − 0.01)^100 ≈ 63 %
+  for (int i = 0; i < 100; ++i) c.after_step(Eigen::VectorXd::Constant(nv, 100.0), 0.001);
+  mj_forward(sim.model(), sim.data());
+  const double tau = c.before_step(sim, -1).torque[0];
+  EXPECT_NEAR(tau, 100.0 * (1.0 - std::pow(0.99, 100)), 1e-9);
+}
+
+}  // namespace
+}  // namespace kw
