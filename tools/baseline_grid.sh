@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The baseline θ on the 45 modulated references of the paper's grid (DESIGN §7): one line per
-# point, "P_x P_y P_z fell seconds E", from `./kw walk --P ... --json` (the 20 s evaluation).
+# The baseline θ on the 45 modulated references of the paper's grid (docs/design.md §7): one line
+# per point, "P_x P_y P_z fell seconds E", from `./kw walk --P ... --json` (the 20 s evaluation).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for x in 0 0.1 0.2; do

@@ -34,8 +34,9 @@ std::vector<double> spaced(double lo, double hi, int n) {
   return v;
 }
 
-// The test set over the paper's ranges (DESIGN §7): a regular grid that puts points between the
-// optimised ones, plus the paper's two examples P = (0.05, −0.05, −0.15) and (0.05, −0.05, 0.05).
+// The test set over the paper's ranges (docs/design.md §7): a regular grid that puts points
+// between the optimised ones, plus the paper's two examples P = (0.05, −0.05, −0.15) and
+// (0.05, −0.05, 0.05).
 std::vector<ModulationParams> test_set(const std::string& name) {
   std::vector<double> xs, ys, zs;
   if (name == "full") {

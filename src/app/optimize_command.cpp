@@ -1,7 +1,7 @@
 // kinectwalker optimize --grid paper|smoke [--out FILE] [--checkpoint FILE] [--resume]
 //                       [--threads N] [--seed S] [--reference FILE]
-// The grid optimisation of Lee & Kwon 2017 §4.2–§5 (DESIGN §8): θ* per grid point by CMA-ES,
-// written as a parameter table (params/param_table.h). Checkpoints after every generation;
+// The grid optimisation of Lee & Kwon 2017 §4.2–§5 (docs/design.md §8): θ* per grid point by
+// CMA-ES, written as a parameter table (params/param_table.h). Checkpoints after every generation;
 // --resume continues from the checkpoint with at most one generation lost and ends with the table
 // an uninterrupted run with the same seed gives. Under mpirun every rank runs this command: rank 0
 // runs the schedule and CMA-ES, all ranks evaluate rollouts (optimize/mpi_evaluator.h).

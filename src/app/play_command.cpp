@@ -1,5 +1,5 @@
 // ./kw play: a person's poses — a file or live over the WebSocket — drive the biped in real time
-// (DESIGN §9–§10), optionally streamed to the browser viewer.
+// (docs/design.md §9–§10), optionally streamed to the browser viewer.
 #include <algorithm>
 #include <chrono>
 #include <csignal>

@@ -2,7 +2,7 @@
 //                   [--seconds S] [--mirror] [--push FORCE_N,DURATION_S,EVERY_S] [--push-dir x,y]
 //                   [--json]
 // Simulates the walking controller; without --seconds it runs the 20 s objective evaluation
-// (reference + mirror, DESIGN §8).
+// (reference + mirror, docs/design.md §8).
 #include <algorithm>
 #include <cstdio>
 #include <iostream>

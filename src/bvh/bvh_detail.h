@@ -8,7 +8,8 @@
 
 namespace kw::bvh_detail {
 
-// limits beyond which an input is refused rather than allocated (DESIGN §2: fail at the edge)
+// limits beyond which an input is refused rather than allocated (fail at the edge,
+// docs/design.md §2)
 inline constexpr int kMaxJoints = 1000;
 inline constexpr int kMaxDepth = 200;                // nesting of JOINT blocks
 inline constexpr long long kMaxFrames = 1'000'000;   // ~2.3 h at 120 Hz

@@ -1,5 +1,5 @@
-// Which joints of a BVH file play the character's body parts (DESIGN §4), found from the file's
-// own names and hierarchy rather than from fixed tables.
+// Which joints of a BVH file play the character's body parts (docs/design.md §4), found from the
+// file's own names and hierarchy rather than from fixed tables.
 //
 // Names give each joint a guessed kind and side (joint_names.h); the hierarchy then decides: a
 // foot, the nearest knee above it and the nearest thigh above that make a leg; the joint where

@@ -1,9 +1,9 @@
-// MJCF text for MuJoCo, generated from the one skeleton definition (DESIGN §3), so the simulated
-// body's masses, centres of mass, joints and shapes are the skeleton's by construction.
+// MJCF text for MuJoCo, generated from the one skeleton definition (docs/design.md §3), so the
+// simulated body's masses, centres of mass, joints and shapes are the skeleton's by construction.
 //
-// The model has no actuators: the controller writes joint torques into qfrc_applied (DESIGN §6),
-// and torque limits are a controller setting, not part of the model. Game objects (DESIGN §11) are
-// added through MjcfOptions::extra_bodies_xml.
+// The model has no actuators: the controller writes joint torques into qfrc_applied
+// (docs/design.md §6), and torque limits are a controller setting, not part of the model. Game
+// objects (docs/design.md §11) are added through MjcfOptions::extra_bodies_xml.
 //
 // Collision filtering: MuJoCo makes a contact between two geoms when
 // (contype1 & conaffinity2) || (contype2 & conaffinity1). With the defaults below the character
@@ -22,7 +22,8 @@ namespace kw {
 
 // Time integration of the simulation (MuJoCo's mjtIntegrator).
 enum class MjIntegrator { kEuler, kRk4, kImplicit };
-// Constraint solver (mjtSolver); the hybrid dynamics of DESIGN §6 relies on Newton converging.
+// Constraint solver (mjtSolver); the hybrid dynamics relies on Newton converging
+// (docs/design.md §6).
 enum class MjSolver { kPgs, kCg, kNewton };
 // Friction cone (mjtCone).
 enum class MjCone { kPyramidal, kElliptic };
@@ -30,14 +31,14 @@ enum class MjCone { kPyramidal, kElliptic };
 // Everything about the simulated world that is not the character itself.
 struct MjcfOptions {
   // physics
-  double timestep = 1.0 / (kPoseRateHz * kSubstepsPerPose);  // s; 1/900 (DESIGN §2)
+  double timestep = 1.0 / (kPoseRateHz * kSubstepsPerPose);  // s; 1/900 (docs/design.md §2)
   Vec3 gravity = -kGravity * kUp;                            // m/s^2
   MjIntegrator integrator = MjIntegrator::kEuler;
   MjSolver solver = MjSolver::kNewton;
   MjCone cone = MjCone::kPyramidal;
   int solver_iterations = 100;  // maximum constraint solver iterations per step
   // the solver's early-termination threshold; tight because Newton converges quadratically and
-  // the hybrid dynamics (DESIGN §6) needs a converged forward solve
+  // the hybrid dynamics (docs/design.md §6) needs a converged forward solve
   double solver_tolerance = 1e-10;
 
   // contacts (applied to every geom through the model's default class)
@@ -70,11 +71,12 @@ struct MjcfOptions {
   int character_contype = 2;
   int character_conaffinity = 1;
   // kg m^2 on every internal joint DoF (never on the free root). It adds to M_ii only, so under the
-  // hybrid dynamics (DESIGN §6) it changes an internal torque by armature * qacc but never the
-  // root's motion; for a PD servo it keeps the light feet and forearms stable at 1/900 s.
+  // hybrid dynamics (docs/design.md §6) it changes an internal torque by armature * qacc but never
+  // the root's motion; for a PD servo it keeps the light feet and forearms stable at 1/900 s.
   double joint_armature = 0.001;
   // N m s/rad on every internal joint DoF. Kept 0: MuJoCo's Euler step integrates damping
-  // implicitly, so with damping the step's accelerations differ from mj_inverse's (DESIGN §6).
+  // implicitly, so with damping the step's accelerations differ from mj_inverse's
+  // (docs/design.md §6).
   double joint_damping = 0.0;
 
   // MJCF appended inside <worldbody> after the character and the floor (game objects)

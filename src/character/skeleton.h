@@ -1,5 +1,5 @@
-// The character's one skeleton definition (DESIGN §3). Kinematics, the MuJoCo model (mjcf.h), the
-// viewer's shapes and the retargeting tables (joint_map.h) are all derived from it.
+// The character's one skeleton definition (docs/design.md §3). Kinematics, the MuJoCo model
+// (mjcf.h), the viewer's shapes and the retargeting tables (joint_map.h) are all derived from it.
 //
 // Rest pose: standing upright facing +x, arms hanging at the sides, every body frame aligned with
 // the world. A body's frame sits at its joint; its offset is the joint's position in the parent's
@@ -42,7 +42,7 @@ struct Body {
   Geom geom;          // one shape per body; its centre is the body's CM
   Side side = Side::kCenter;
   int mirror = -1;          // the same body on the other side (itself when central)
-  bool upper_body = false;  // every body above the pelvis (DESIGN §3)
+  bool upper_body = false;  // every body above the pelvis (docs/design.md §3)
 
   Vec3 com_local() const { return geom.center(); }
 };

@@ -1,4 +1,4 @@
-// Smooth weights over a step's phase t in [0, 1] (Lee, Kim & Lee 2010; DESIGN §5).
+// Smooth weights over a step's phase t in [0, 1] (Lee, Kim & Lee 2010; docs/design.md §5).
 #pragma once
 
 #include <algorithm>

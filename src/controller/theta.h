@@ -1,5 +1,6 @@
 // The ten feedback parameters θ of the walking controller (Lee, Kim & Lee 2010; Lee & Kwon 2017
-// §4: "ten feedback parameters"), the quantity the optimiser tunes per grid point. DESIGN §5.
+// §4: "ten feedback parameters"), the quantity the optimiser tunes per grid point
+// (docs/design.md §5).
 #pragma once
 
 #include <array>
@@ -10,8 +11,8 @@
 namespace kw {
 
 // Defaults: the baseline θ for this character and the base walk: CMA-ES (λ 24, σ 0.3, seed 1,
-// 12 generations) from the 2010 walking setting (DESIGN §5: 0.05, 1.2, 0.05, 0.3, 0.2, 0.1, 0.1,
-// 0.5, 0.02, 0.04), which itself falls within ~2 s here; E = 216 on the 20 s evaluation
+// 12 generations) from the 2010 walking setting (docs/design.md §5: 0.05, 1.2, 0.05, 0.3, 0.2,
+// 0.1, 0.1, 0.5, 0.02, 0.04), which itself falls within ~2 s here; E = 216 on the 20 s evaluation
 // (docs/walking.md).
 struct Theta {
   // swing hip (foot placement), rad per (m/s) or per m of the feedback signal

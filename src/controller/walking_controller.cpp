@@ -45,8 +45,8 @@ void WalkingController::reset(int reference_frame) {
 }
 
 void WalkingController::begin_step(int frame) {
-  // stitching (DESIGN §5): the displacement between where the last target pose was heading and
-  // the new step's first frame, per joint, faded out over the step. It is the feedback's offset
+  // stitching (docs/design.md §5): the displacement between where the last target pose was heading
+  // and the new step's first frame, per joint, faded out over the step. It is the feedback's offset
   // from the reference (target · ref⁻¹) plus the jump from the old step's next reference frame to
   // the new step's first (frames skipped by an early touchdown, or an extension cut short); the
   // reference's own motion over that frame is not a displacement.
@@ -68,7 +68,7 @@ void WalkingController::begin_step(int frame) {
 
 Pose WalkingController::extended_pose(int n) const {
   // the step's last frame continued: root at constant velocity, joints at constant angular
-  // velocity, the stance leg held (DESIGN §5)
+  // velocity, the stance leg held (docs/design.md §5)
   const Pose last = reference_->frame(step_.end - 1);
   const Pose before = reference_->frame(step_.end - 2);
   Pose p = last;
@@ -173,7 +173,7 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const double fps = reference_->fps();
 
   // the reference and the simulation, each in its own heading frame; the target is built
-  // turned into the simulation's heading so global orientations compare (DESIGN §5)
+  // turned into the simulation's heading so global orientations compare (docs/design.md §5)
   const GlobalPose ref = forward_kinematics(skeleton_, reference_now_);
   // headings from the stance foot, which is planted: the pelvis's own yaw oscillates with the
   // gait and is part of what the stance hip servoes
@@ -194,7 +194,7 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const double turn = std::clamp(settings_.heading_gain * yaw_error, -settings_.heading_max_turn,
                                  settings_.heading_max_turn);
 
-  // feedback signals (DESIGN §5): v, v_d root velocities; d, d_d root minus stance ankle.
+  // feedback signals (docs/design.md §5): v, v_d root velocities; d, d_d root minus stance ankle.
   // v_d over the last frame like v: legacy, the forward difference at the reference's first frame
   // and the frame counter's predecessor in an extension (n frames back after n extended frames);
   // mended, the frame before on the controller's own timeline

@@ -1,7 +1,7 @@
-// The data-driven walking controller (Lee, Kim & Lee 2010, "Data-Driven Biped Control"; DESIGN §5)
-// that the paper's lower body uses (Lee & Kwon 2017 §3): per 30 Hz frame it takes the reference
-// frame of the current step and modifies it by feedback rules into the target pose that the
-// joint-level tracking (sim/) follows at 900 Hz.
+// The data-driven walking controller (Lee, Kim & Lee 2010, "Data-Driven Biped Control";
+// docs/design.md §5) that the paper's lower body uses (Lee & Kwon 2017 §3): per 30 Hz frame it
+// takes the reference frame of the current step and modifies it by feedback rules into the target
+// pose that the joint-level tracking (sim/) follows at 900 Hz.
 //
 // Steps follow the reference's segmentation. A swing step ends at the swing foot's touchdown once
 // its phase passes touchdown_phase (contact-timing synchronisation); the difference from the
@@ -51,8 +51,9 @@ struct ControllerSettings {
   double push_off_gain = 0.0;        // K_stp_pos, rad per m (rule 5; off in the baseline)
   double push_off_phase = 0.6;       // push-off acts over this first part of a step
   bool stance_ankle_uses_g = false;  // rule 6 weight: g(t) instead of h(t)
-  // rule 2 weight: h(t) as DESIGN §5 has it, or (false) 1 over the whole step, so the stance hip
-  // servoes the pelvis from touchdown on; measured better (docs/walking.md)
+  // rule 2 weight: h(t) as the 2010 controller has it (docs/design.md §5), or (false) 1 over the
+  // whole step, so the stance hip servoes the pelvis from touchdown on; measured better
+  // (docs/walking.md)
   bool stance_hip_ramp = false;
   // rule 1/6: the stance foot's target is realised under slerp(simulated shin, reference shin, w)
   double stance_ankle_shin_blend = 0.5;
@@ -105,7 +106,7 @@ class WalkingController {
   }
 
   // An edit applied to every reference frame before the feedback rules (live input replaces the
-  // upper body with the person's and bends the knees, DESIGN §9); empty for none.
+  // upper body with the person's and bends the knees, docs/design.md §9); empty for none.
   void set_reference_edit(std::function<void(Pose&)> edit) { edit_ = std::move(edit); }
 
   // One 30 Hz frame: the target pose for the next frame interval, in the reference's own frame

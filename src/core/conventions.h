@@ -1,4 +1,4 @@
-// The one place that fixes the project's frames and units (DESIGN §2).
+// The one place that fixes the project's frames and units (docs/design.md §2).
 //
 // World: MuJoCo's z up, x forward (the walking direction of every reference motion), y left.
 // Units: SI (metres, kilograms, seconds, radians); readers convert at the file boundary.
@@ -24,7 +24,7 @@ inline const Vec3 kUp = Vec3::UnitZ();
 // standard gravity, m/s^2
 inline constexpr double kGravity = 9.81;
 
-// default rates (DESIGN §2): target poses per second and physics substeps per target pose.
+// default rates (docs/design.md §2): target poses per second and physics substeps per target pose.
 inline constexpr double kPoseRateHz = 30.0;
 inline constexpr int kSubstepsPerPose = 30;
 

@@ -1,10 +1,10 @@
-// Is a reference walk one a body could produce (DESIGN §4: "check a reference with inverse
-// dynamics, root free, before tuning anything on it")? The external wrench the floor must supply
-// follows from the motion and the character's masses alone: set each 30 Hz frame's configuration,
-// velocities and accelerations by finite differences, run MuJoCo's inverse dynamics with every
-// constraint off (no contacts, no joint limits); the six free-root rows of qfrc_inverse are that
-// wrench (Newton–Euler: the rate of the whole body's momentum minus gravity). From it: the ground
-// reaction force, its centre of pressure on the floor and whether that lies under the feet.
+// Is a reference walk one a body could produce (docs/design.md §4, "Plausibility": checked with
+// inverse dynamics, root free, before anything is tuned on it)? The external wrench the floor must
+// supply follows from the motion and the character's masses alone: set each 30 Hz frame's
+// configuration, velocities and accelerations by finite differences, run MuJoCo's inverse dynamics
+// with every constraint off (no contacts, no joint limits); the six free-root rows of qfrc_inverse
+// are that wrench (Newton–Euler: the rate of the whole body's momentum minus gravity). From it: the
+// ground reaction force, its centre of pressure on the floor and whether that lies under the feet.
 //
 // Ends of the clip: velocities and accelerations are central differences of the neighbouring
 // frames, so only frames 1 .. n-2 are evaluated; the first and last frame (whose one-sided
@@ -28,8 +28,8 @@ struct ReferenceDynamicsOptions {
   // friction_needed only counts frames whose vertical force is at least this share of body
   // weight: near lift-off both forces go to zero and their ratio means nothing
   double friction_min_vertical_bw = 0.2;
-  // which feet are on the floor (motion/foot_contact.h; DESIGN §4's h_ref and v_ref): the steady
-  // steps, and the support polygon if support == kFootContacts
+  // which feet are on the floor (motion/foot_contact.h; docs/design.md §4's h_ref and v_ref): the
+  // steady steps, and the support polygon if support == kFootContacts
   FootContactOptions contacts;
   // what the support polygon is made of
   enum class Support {

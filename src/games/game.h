@@ -1,5 +1,5 @@
-// The two demo games' rules (DESIGN §11; Lee & Kwon 2017 §7), one 30 Hz frame at a time on top
-// of the live loop (PlaySession): things are thrown at the walking character, and the person's
+// The two demo games' rules (docs/design.md §11; Lee & Kwon 2017 §7), one 30 Hz frame at a time on
+// top of the live loop (PlaySession): things are thrown at the walking character, and the person's
 // movements decide what happens to them in the physics.
 //
 // Game 1, rolling stones: stones (pool slots of radius 5-30 cm, mass ∝ volume) are thrown at the
@@ -45,7 +45,7 @@ struct GameOptions {
   double throw_angle_deg = 40.0;    // throws come from within ± this of the character's heading
   double throw_height_min_m = 0.8;  // m above the floor where a throw starts
   double throw_height_max_m = 1.6;
-  double stone_speed_min = 5.0;  // m/s (DESIGN §11)
+  double stone_speed_min = 5.0;  // m/s (docs/design.md §11)
   double stone_speed_max = 10.0;
   double stone_flight_min_s = 0.45;  // s from the throw to the aim point
   double stone_flight_max_s = 0.75;
@@ -60,7 +60,7 @@ struct GameOptions {
   double aim_high_m = 0.35;
   double object_lifetime_s = 4.0;  // s in play at most
   double floor_rest_s = 0.3;       // s after an object first touches the floor it is parked
-  double bullet_speed = 20.0;      // m/s (DESIGN §11)
+  double bullet_speed = 20.0;      // m/s (docs/design.md §11)
   double bullet_lifetime_s = 1.5;  // s
   TriggerOptions trigger;
 };

@@ -1,5 +1,5 @@
-// The two demo games' worlds (DESIGN §11; Lee & Kwon 2017 §7): the character's MuJoCo model with
-// pools of game objects, and sticks or guns held in its hands.
+// The two demo games' worlds (docs/design.md §11; Lee & Kwon 2017 §7): the character's MuJoCo model
+// with pools of game objects, and sticks or guns held in its hands.
 //
 // MuJoCo 2.2.2 cannot add bodies at run time, so every stone, box and bullet a game may ever
 // have in play at once is a free body of the generated model, its own kinematic tree. A pooled
@@ -39,7 +39,7 @@ enum class ObjectKind { kStone, kBox, kBullet, kStick, kGun };
 const char* object_kind_name(ObjectKind kind);
 
 struct GameModelOptions {
-  // game 1: stones, radius 5-30 cm, mass in proportion to volume (DESIGN §11)
+  // game 1: stones, radius 5-30 cm, mass in proportion to volume (docs/design.md §11)
   int stones = 10;                 // in the pool: at most this many in play at once
   double stone_radius_min = 0.05;  // m
   double stone_radius_max = 0.30;  // m
@@ -56,9 +56,9 @@ struct GameModelOptions {
   // kg; at 20 m/s a bullet carries 10 N s, a tenth of a 20 kg box thrown at 5 m/s
   double bullet_mass = 0.5;
   // held objects
-  double stick_length = 0.8;   // m (DESIGN §11)
+  double stick_length = 0.8;   // m (docs/design.md §11)
   double stick_radius = 0.02;  // m
-  double stick_mass = 0.1;     // kg (DESIGN §11)
+  double stick_mass = 0.1;     // kg (docs/design.md §11)
   // m behind the grip; the rest of the stick points ahead of the fist
   double stick_behind_grip = 0.1;
   double gun_length = 0.22;       // m; the barrel, along the forearm from the grip to the muzzle

@@ -1,4 +1,4 @@
-// When a gun fires (DESIGN §11, game 2): once each time the person closes that hand.
+// When a gun fires (docs/design.md §11, game 2): once each time the person closes that hand.
 //
 // Edge-triggered: a closing fires exactly one bullet, however long the hand stays closed.
 // - Kinect hand state (PersonFrame::hand_left/right): "closed" closes the trigger, "open" and

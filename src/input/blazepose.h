@@ -1,6 +1,6 @@
-// BlazePose world landmarks (MediaPipe Pose, DESIGN §10): a webcam pose estimator's 33 points in
-// metres, centred on the hips, x to the image's right, y down, z away from the camera. This maps
-// them onto the 25 Kinect v2 joints in Kinect camera space, and reads them from a file.
+// BlazePose world landmarks (MediaPipe Pose, docs/design.md §10): a webcam pose estimator's 33
+// points in metres, centred on the hips, x to the image's right, y down, z away from the camera.
+// This maps them onto the 25 Kinect v2 joints in Kinect camera space, and reads them from a file.
 //
 // File format (".jsonl", one JSON object per line; docs/recording_format.md):
 //   {"t": 12.345, "landmarks": [[x, y, z, visibility], ... 33 in MediaPipe order]}

@@ -1,5 +1,5 @@
-// A motion-capture clip as the person (DESIGN §10): BVH joint positions turned into Kinect v2
-// body frames, as if the performer stood in front of the sensor facing it.
+// A motion-capture clip as the person (docs/design.md §10): BVH joint positions turned into Kinect
+// v2 body frames, as if the performer stood in front of the sensor facing it.
 //
 // Any skeleton the retargeting map recognises (bvh_skeleton_map.h: the same map `reference` and
 // `walk` use), the project's own (data/base_walk.bvh) with a table of its own. Frames keep the

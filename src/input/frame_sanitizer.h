@@ -1,6 +1,6 @@
-// Cleaning a stream of body frames as they arrive (DESIGN §9, issue "Bad input, nothing lost"):
-// whatever the source sends, what comes out is finite, in time order and at the pose rate, and
-// every repair is counted.
+// Cleaning a stream of body frames as they arrive (docs/design.md §9, issue "Bad input, nothing
+// lost"): whatever the source sends, what comes out is finite, in time order and at the pose rate,
+// and every repair is counted.
 //
 // Per input frame, in this order:
 //   - a non-finite time drops the frame; a time equal to the last one (duplicate) or before it

@@ -1,6 +1,6 @@
-// KERAAL text (Nguyen et al., IJCNN 2024; DESIGN §10): one line per body frame of Kinect v2 data,
-// 25 x (x, y, z, qw, qx, qy, qz) separated by spaces, CRLF, no timestamps (30 Hz). The dataset's
-// own readme says x, y, z, w; the data is w first (its unit quaternions have w in front).
+// KERAAL text (Nguyen et al., IJCNN 2024; docs/design.md §10): one line per body frame of Kinect v2
+// data, 25 x (x, y, z, qw, qx, qy, qz) separated by spaces, CRLF, no timestamps (30 Hz). The
+// dataset's own readme says x, y, z, w; the data is w first (its unit quaternions have w in front).
 #pragma once
 
 #include <string>

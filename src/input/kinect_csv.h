@@ -1,6 +1,6 @@
-// KinectReader CSV (Microsoft's LabanotationSuite recorder, DESIGN §10): one line per body frame,
-// "timestamp, 25 x (x, y, z, state)," — the timestamp in 100 ns ticks, positions in Kinect v2
-// camera space (metres, y up), tracking state 0/1/2, joints in SDK order, a trailing comma.
+// KinectReader CSV (Microsoft's LabanotationSuite recorder, docs/design.md §10): one line per body
+// frame, "timestamp, 25 x (x, y, z, state)," — the timestamp in 100 ns ticks, positions in Kinect
+// v2 camera space (metres, y up), tracking state 0/1/2, joints in SDK order, a trailing comma.
 #pragma once
 
 #include <string>

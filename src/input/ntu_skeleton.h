@@ -1,5 +1,5 @@
-// NTU RGB+D .skeleton files (Shahroudy et al., CVPR 2016; DESIGN §10): Kinect v2 body frames of
-// several people. The layout, one record per line (CRLF in the dataset):
+// NTU RGB+D .skeleton files (Shahroudy et al., CVPR 2016; docs/design.md §10): Kinect v2 body
+// frames of several people. The layout, one record per line (CRLF in the dataset):
 //   frame count
 //   per frame: body count (0 to 6)
 //     per body: bodyID clippedEdges handLeftConfidence handLeftState handRightConfidence

@@ -1,5 +1,6 @@
-// One body frame of the person (the performer), as every input source delivers it (DESIGN §10):
-// the 25 joints of the Kinect v2 SDK's body model, whichever device or file it came from.
+// One body frame of the person (the performer), as every input source delivers it
+// (docs/design.md §10): the 25 joints of the Kinect v2 SDK's body model, whichever device or file
+// it came from.
 //
 // Positions are in the source's camera space converted to one convention: metres, right-handed,
 // y up (roughly: the camera may be tilted, calibration finds the true up), z from the sensor toward

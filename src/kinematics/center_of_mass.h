@@ -1,5 +1,5 @@
 // Centres of mass: per body, the whole body, and the upper body (every body above the pelvis,
-// DESIGN §3), the quantity the paper parameterises (Lee & Kwon 2017, §4.1).
+// docs/design.md §3), the quantity the paper parameterises (Lee & Kwon 2017, §4.1).
 #pragma once
 
 #include "kinematics/pose.h"

@@ -1,5 +1,5 @@
-// Jacobian-transpose IK that moves the upper-body CM horizontally (DESIGN §7, Lee & Kwon 2017
-// §4.1): the edit that builds a modulated reference for the grid point (P_x, P_z). Only the
+// Jacobian-transpose IK that moves the upper-body CM horizontally (docs/design.md §7, Lee & Kwon
+// 2017 §4.1): the edit that builds a modulated reference for the grid point (P_x, P_z). Only the
 // upper-body joints turn; the pelvis and the legs, hence the feet, stay exactly where they were.
 //
 // Method: Jacobian transpose (Wolovich & Elliott 1984; Buss 2004, "Introduction to inverse

@@ -1,5 +1,5 @@
-// The heading frame (DESIGN §2, §7): origin below the pelvis on the floor plane's height 0, axes
-// forward = the pelvis's forward (x) axis projected on the horizontal plane, up = world up,
+// The heading frame (docs/design.md §2, §7): origin below the pelvis on the floor plane's height 0,
+// axes forward = the pelvis's forward (x) axis projected on the horizontal plane, up = world up,
 // left = up x forward. The paper's P_z is along forward, P_x along left, P_y along up.
 #pragma once
 

@@ -1,5 +1,5 @@
-// Analytic two-link leg IK (DESIGN §7, Lee & Kwon 2017 §4.1): places the ankle joint and orients
-// the foot, the tool that lowers the pelvis by P_y while the feet stay where they were.
+// Analytic two-link leg IK (docs/design.md §7, Lee & Kwon 2017 §4.1): places the ankle joint and
+// orients the foot, the tool that lowers the pelvis by P_y while the feet stay where they were.
 //
 // Method: the classic analytic limb solver (e.g. Tolani, Goswami & Badler 2000, "Real-time inverse
 // kinematics techniques for anthropomorphic limbs"; Kulpa & Multon's two-bone IK): the knee angle

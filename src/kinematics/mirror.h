@@ -1,5 +1,5 @@
-// Mirroring in the sagittal plane (DESIGN §4): reflect in the world's x-z plane (the walk frame's
-// sagittal plane: every reference walks along +x) and swap left and right bodies.
+// Mirroring in the sagittal plane (docs/design.md §4): reflect in the world's x-z plane (the walk
+// frame's sagittal plane: every reference walks along +x) and swap left and right bodies.
 #pragma once
 
 #include "kinematics/pose.h"

@@ -1,7 +1,7 @@
-// Live poses from the web server as a 30 Hz input stream for the live loop (DESIGN §10): per
-// tick the newest pose that arrived since the last one (the rest of a burst is superseded in the
-// server's mailbox), cleaned by the frame sanitizer; none when nothing usable arrived, so the loop
-// reuses the previous pose. Never blocks: a stalled client only means none for a while.
+// Live poses from the web server as a 30 Hz input stream for the live loop (docs/design.md §10):
+// per tick the newest pose that arrived since the last one (the rest of a burst is superseded in
+// the server's mailbox), cleaned by the frame sanitizer; none when nothing usable arrived, so the
+// loop reuses the previous pose. Never blocks: a stalled client only means none for a while.
 #pragma once
 
 #include <vector>

@@ -56,7 +56,7 @@ void PlaySession::edit_reference(Pose& reference) {
       reference.rotations[b] = walk.rotations[b].slerp(weight_, performed.rotations[b]);
   }
   project_to_hinges(skeleton_, reference);
-  // the knee bend: the pelvis lowered by the person's offset, feet kept (DESIGN §9)
+  // the knee bend: the pelvis lowered by the person's offset, feet kept (docs/design.md §9)
   const double p_y = copy.knees ? p_y_ * weight_ : 0.0;
   if (p_y < 0.0) lower_pelvis(skeleton_, reference, -p_y);
   p_raw_ = performance_parameters(skeleton_, reference, walk, p_y);

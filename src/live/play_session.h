@@ -1,4 +1,4 @@
-// The live loop's one step (DESIGN §9–§10; Lee & Kwon 2017 §6): per 30 Hz input frame, the
+// The live loop's one step (docs/design.md §9–§10; Lee & Kwon 2017 §6): per 30 Hz input frame, the
 // person's pose is calibrated and mapped onto the character, P_cur picks θ from the table, the
 // walk's reference frame gets the person's upper body and knee bend, and the biped is simulated
 // for one frame. Missing frames reuse the previous pose; lost tracking holds the last good pose,
@@ -18,7 +18,7 @@
 
 namespace kw {
 
-// What of the person the biped copies (DESIGN §9: all of it); the rest comes from the walk.
+// What of the person the biped copies (docs/design.md §9: all of it); the rest comes from the walk.
 struct PerformerCopy {
   bool trunk = true;  // abdomen, chest, head
   bool arms = true;   // upper arms, forearms

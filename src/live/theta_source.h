@@ -1,5 +1,5 @@
-// Where the live controller's θ comes from (DESIGN §9): the optimised table blended by inverse
-// distance at the person's P, or one θ for every P (the baseline, or one from `kw tune`).
+// Where the live controller's θ comes from (docs/design.md §9): the optimised table blended by
+// inverse distance at the person's P, or one θ for every P (the baseline, or one from `kw tune`).
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
-// Foot contact from kinematics (DESIGN §4): a foot touches the ground while its ankle is less than
-// height_threshold above its flat-foot height and moves slower than speed_threshold.
+// Foot contact from kinematics (docs/design.md §4): a foot touches the ground while its ankle is
+// less than height_threshold above its flat-foot height and moves slower than speed_threshold.
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
-// Retargeting bindings (DESIGN §4): which joint of a BVH skeleton drives each of the character's
-// bodies, and how the rest poses are aligned. Built from the file itself (bvh_skeleton_map.h):
-// names and shape, not fixed tables.
+// Retargeting bindings (docs/design.md §4): which joint of a BVH skeleton drives each of the
+// character's bodies, and how the rest poses are aligned. Built from the file itself
+// (bvh_skeleton_map.h): names and shape, not fixed tables.
 #pragma once
 
 #include <string>

@@ -134,7 +134,7 @@ Motion retarget(const Skeleton& skeleton, const BvhClip& clip, const JointMap& m
     const int j = joint(e.source_bone_end);
     return e.bone_end_site ? Vec3(rest.positions[j] + clip.joints[j].end_site) : rest.positions[j];
   };
-  // per body: source joint and the rest alignment A with G_body = G_source * A (DESIGN §4)
+  // per body: source joint and the rest alignment A with G_body = G_source * A (docs/design.md §4)
   struct Binding {
     int body, source;
     Quat align;

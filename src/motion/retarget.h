@@ -1,6 +1,6 @@
-// Retargeting a BVH clip onto the character (DESIGN §4): rotations by the joint map, the root
-// from the midpoint of the source's hips scaled by leg length, the walk turned to run along +x,
-// and the feet put on the floor.
+// Retargeting a BVH clip onto the character (docs/design.md §4): rotations by the joint map, the
+// root from the midpoint of the source's hips scaled by leg length, the walk turned to run along
+// +x, and the feet put on the floor.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
-// Step segmentation of a walk (DESIGN §4; Lee, Kim & Lee 2010 §3): the motion is cut into steps
-// at the swing foot's lift-off. Double support shorter than min_double_support joins the following
-// single-support step; a longer one is a STOP step.
+// Step segmentation of a walk (docs/design.md §4; Lee, Kim & Lee 2010 §3): the motion is cut into
+// steps at the swing foot's lift-off. Double support shorter than min_double_support joins the
+// following single-support step; a longer one is a STOP step.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
-// The viewer's server and the live pose endpoint in one process (issues 5, 6, 8; DESIGN §10):
-// civetweb serving static files from one web root and one WebSocket endpoint.
+// The viewer's server and the live pose endpoint in one process (issues 5, 6, 8;
+// docs/design.md §10): civetweb serving static files from one web root and one WebSocket endpoint.
 //
 // Threads: civetweb's workers read and parse client messages; the real-time loop only calls
 // take_pose, pop_command and broadcast, none of which ever blocks or waits on the network:

@@ -1,7 +1,8 @@
 // Who evaluates a generation: the optimiser hands over the candidates θ of one CMA-ES generation
-// for one grid point P and gets their objective values E back in the same order (DESIGN §8). The
-// threaded evaluator runs them on the cores of this process; mpi_evaluator.h spreads them over
-// the ranks of an MPI job. Either way E depends only on (P, θ), never on how the work was split.
+// for one grid point P and gets their objective values E back in the same order
+// (docs/design.md §8). The threaded evaluator runs them on the cores of this process;
+// mpi_evaluator.h spreads them over the ranks of an MPI job. Either way E depends only on (P, θ),
+// never on how the work was split.
 #pragma once
 
 #include <memory>
@@ -26,8 +27,8 @@ struct ObjectiveProblem {
   ObjectiveOptions objective;  // half_seconds etc.; 10 s halves in the paper set-up
 };
 
-// The reference walk for grid point P: the base walk modulated by P (DESIGN §7), the base walk
-// itself at P = 0 (as `walk --P 0,0,0` does).
+// The reference walk for grid point P: the base walk modulated by P (docs/design.md §7), the base
+// walk itself at P = 0 (as `walk --P 0,0,0` does).
 ReferenceMotion reference_for(const Skeleton& skeleton, const Motion& base_walk,
                               const ModulationParams& p);
 

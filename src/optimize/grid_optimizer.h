@@ -1,4 +1,4 @@
-// The grid optimisation (Lee & Kwon 2017 §4.2, §5; DESIGN §8): θ* for every grid point, one
+// The grid optimisation (Lee & Kwon 2017 §4.2, §5; docs/design.md §8): θ* for every grid point, one
 // CMA-ES generation at a time, so that the whole state can be checkpointed after every
 // generation and a resumed run continues exactly where the checkpoint left it.
 //

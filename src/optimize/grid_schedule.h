@@ -1,5 +1,5 @@
-// The grid schedule of the optimisation (Lee & Kwon 2017 §4.2, §5; DESIGN §8): which grid points,
-// in which order, from which start, and where a failed point is retried.
+// The grid schedule of the optimisation (Lee & Kwon 2017 §4.2, §5; docs/design.md §8): which grid
+// points, in which order, from which start, and where a failed point is retried.
 #pragma once
 
 #include <array>

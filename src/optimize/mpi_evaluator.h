@@ -1,8 +1,8 @@
-// The optimisation across the processes of an MPI job (DESIGN §8, scale-out): rank 0 runs the grid
-// schedule and CMA-ES and broadcasts each generation; every rank, rank 0 included, evaluates its
-// share (candidates i with i % size == rank) on its own threads; the values are summed back to
-// rank 0 (each slot is set by one rank, the others add an exact 0). Determinism therefore holds
-// for any number of ranks and threads.
+// The optimisation across the processes of an MPI job (docs/design.md §8, scale-out): rank 0 runs
+// the grid schedule and CMA-ES and broadcasts each generation; every rank, rank 0 included,
+// evaluates its share (candidates i with i % size == rank) on its own threads; the values are
+// summed back to rank 0 (each slot is set by one rank, the others add an exact 0). Determinism
+// therefore holds for any number of ranks and threads.
 //
 // Built only with the CMake option KW_WITH_MPI (and OpenMPI found); otherwise mpi_built() is false
 // and the classes below throw std::runtime_error when constructed.

@@ -1,6 +1,6 @@
-// Evaluating a batch of independent candidates on several threads (DESIGN §8: a generation's 24
-// rollouts in parallel). Each result is written to its own slot, so the values never depend on the
-// thread count or on which thread ran what.
+// Evaluating a batch of independent candidates on several threads (docs/design.md §8: a
+// generation's 24 rollouts in parallel). Each result is written to its own slot, so the values
+// never depend on the thread count or on which thread ran what.
 #pragma once
 
 #include <functional>

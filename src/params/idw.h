@@ -1,6 +1,6 @@
-// The run-time blend θ(P) (Lee & Kwon 2017 §6; DESIGN §9): the θ* of the k2 = 4 nearest successful
-// table points, weighted by inverse distance (Shepard), so θ varies continuously with the person's
-// pose and equals θ* at a grid point.
+// The run-time blend θ(P) (Lee & Kwon 2017 §6; docs/design.md §9): the θ* of the k2 = 4 nearest
+// successful table points, weighted by inverse distance (Shepard), so θ varies continuously with
+// the person's pose and equals θ* at a grid point.
 #pragma once
 
 #include "params/param_table.h"

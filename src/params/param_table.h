@@ -1,4 +1,4 @@
-// The parameter table (Lee & Kwon 2017 §4–§6; DESIGN §7–§9): the feedback parameters θ* the
+// The parameter table (Lee & Kwon 2017 §4–§6; docs/design.md §7–§9): the feedback parameters θ* the
 // optimiser found for each point P of a grid of modulated reference walks, with how it got them.
 // Immutable once read; the run-time blend (idw.h) reads it, the optimiser writes it.
 //
@@ -27,7 +27,7 @@ namespace kw {
 inline constexpr const char* kParamTableFormat = "kw-param-table";
 inline constexpr int kParamTableVersion = 1;
 
-// The grid of P the table covers (DESIGN §7): every combination of the three axes, metres.
+// The grid of P the table covers (docs/design.md §7): every combination of the three axes, metres.
 struct GridDefinition {
   std::string name;             // "paper", "smoke", ...
   std::vector<double> x, y, z;  // P_x, P_y, P_z values, each ascending

@@ -1,6 +1,7 @@
-// Calibration on the first ~1 s of a performance, while the person stands upright (DESIGN §9):
-// the camera's up direction and the floor (cameras are often tilted), which way the person
-// faces, the standing pelvis height and the leg length that scales the person to the character.
+// Calibration on the first ~1 s of a performance, while the person stands upright
+// (docs/design.md §9): the camera's up direction and the floor (cameras are often tilted), which
+// way the person faces, the standing pelvis height and the leg length that scales the person to the
+// character.
 #pragma once
 
 #include <optional>

@@ -1,6 +1,7 @@
-// What the person does to the walk (DESIGN §7, §9; Lee & Kwon 2017 §4, §6): their upper-body
-// rotations replace the reference's, their pelvis height bends the knees (the pelvis lowered by
-// leg IK, feet kept), and both give the performance parameters P_cur that pick θ from the table.
+// What the person does to the walk (docs/design.md §7, §9; Lee & Kwon 2017 §4, §6): their
+// upper-body rotations replace the reference's, their pelvis height bends the knees (the pelvis
+// lowered by leg IK, feet kept), and both give the performance parameters P_cur that pick θ from
+// the table.
 #pragma once
 
 #include "character/skeleton.h"
@@ -10,7 +11,7 @@
 
 namespace kw {
 
-// The paper's parameter range (DESIGN §7): P_x in [-0.2, 0.2] (negative uses |P_x|), P_y in
+// The paper's parameter range (docs/design.md §7): P_x in [-0.2, 0.2] (negative uses |P_x|), P_y in
 // [-0.2, 0], P_z in [-0.2, 0.2], m.
 ModulationParams clamp_to_grid(const ModulationParams& p);
 
@@ -22,7 +23,8 @@ void apply_upper_body(const Skeleton& skeleton, const PersonPose& person, Pose& 
 double pelvis_offset(const PersonPose& person, const Calibration& calibration);
 
 // P_cur for a reference pose `base` edited into `performed` by apply_upper_body, with the pelvis
-// offset `p_y` (DESIGN §7): (P_x lateral, P_y, P_z sagittal) of the upper-body CM, unclamped.
+// offset `p_y` (docs/design.md §7): (P_x lateral, P_y, P_z sagittal) of the upper-body CM,
+// unclamped.
 ModulationParams performance_parameters(const Skeleton& skeleton, const Pose& performed,
                                         const Pose& base, double p_y);
 

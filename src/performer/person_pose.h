@@ -1,5 +1,5 @@
-// The person's pose in the character's world (DESIGN §9): calibrated joint positions and, from the
-// bone directions, the global orientation the person gives each upper-body segment of the
+// The person's pose in the character's world (docs/design.md §9): calibrated joint positions and,
+// from the bone directions, the global orientation the person gives each upper-body segment of the
 // character (the character's rest pose stands upright facing +x with the arms hanging, so a
 // segment's rest axes are the world axes).
 #pragma once

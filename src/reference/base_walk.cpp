@@ -35,7 +35,7 @@ Pose curve_pose(const Skeleton& sk, const GaitDef& gait, const Curves& c, double
   const double two_pi = 2 * kPi;
   Pose p = Pose::rest(sk);
   const double phase[2] = {phase_left, phase_left + 0.5};  // left, right
-  // pelvis: yaw puts the swing side forward; roll drops the swing side (DESIGN §4)
+  // pelvis: yaw puts the swing side forward; roll drops the swing side (docs/design.md §4)
   const double yaw = -gait.pelvis_rotation_amplitude * std::cos(two_pi * phase_left);
   const double tilt =
       gait.pelvis_mean_tilt + gait.pelvis_tilt_amplitude * std::cos(2 * two_pi * phase_left);
@@ -520,7 +520,7 @@ GaitDef plausible_gait() {
   GaitDef g;
   g.root_path = GaitDef::RootPath::kCentreOfMass;
   g.swing_clearance = 0.03;  // m: 2.5 cm in mid-swing (issue 16) with a few mm to spare
-  g.cm_stride_scale = 1.03;  // 1.19 -> 1.23 m/s at the same cadence (DESIGN §4: 1.2-1.4)
+  g.cm_stride_scale = 1.03;  // 1.19 -> 1.23 m/s at the same cadence (docs/design.md §4: 1.2-1.4)
   g.cm_height_margin = 0.005;
   g.cm_from_cop = true;  // the CM path keeps the COP under the feet
   // the centre of pressure keeps 1 cm inside the support's edges (the solve models the segments

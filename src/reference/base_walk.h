@@ -1,5 +1,5 @@
-// The project's own base motion (DESIGN §4): a cyclic normal walk synthesised from normative
-// sagittal gait kinematics, so the system runs on a fresh clone without captured data.
+// The project's own base motion (docs/design.md §4): a cyclic normal walk synthesised from
+// normative sagittal gait kinematics, so the system runs on a fresh clone without captured data.
 //
 // Joint-angle key points (degrees over the gait cycle, 0 % = heel strike) are approximate adult
 // values for level walking after Winter, "Biomechanics and Motor Control of Human Movement"
@@ -17,7 +17,7 @@
 // footprint's heel-strike pose. Nothing slides.
 //
 // That root path makes the pelvis surge every step (0.72–1.93 m/s): an implied floor force of
-// ~1 g sideways after each heel strike, which no body produces (DESIGN §4; measured by
+// ~1 g sideways after each heel strike, which no body produces (docs/design.md §4; measured by
 // dynamics/reference_dynamics.h). RootPath::kCentreOfMass builds a walk a person could have
 // walked instead: the whole-body centre of mass follows a prescribed smooth path and the root is
 // solved so that it does. The path is the pinned pass's own CM path, its lateral and vertical

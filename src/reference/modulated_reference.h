@@ -1,5 +1,5 @@
-// Modulated reference motions (DESIGN §7; Lee & Kwon 2017 §4.1): the base walk edited frame by
-// frame so that its upper-body CM is offset horizontally by (P_x, P_z) in the heading frame and
+// Modulated reference motions (docs/design.md §7; Lee & Kwon 2017 §4.1): the base walk edited frame
+// by frame so that its upper-body CM is offset horizontally by (P_x, P_z) in the heading frame and
 // its pelvis is lowered by |P_y|, the feet kept where they were.
 #pragma once
 
@@ -32,7 +32,8 @@ ModulationResult modulate_reference(const Skeleton& skeleton, const Motion& base
                                     const ComIkOptions& com_ik = default_com_ik_options());
 
 // The horizontal upper-body CM offset of `pose` from `base` in base's heading frame, after
-// translating base horizontally so the pelvises coincide (DESIGN §7): (lateral P_x, sagittal P_z).
+// translating base horizontally so the pelvises coincide (docs/design.md §7): (lateral P_x,
+// sagittal P_z).
 Eigen::Vector2d upper_body_com_offset(const Skeleton& skeleton, const Pose& pose, const Pose& base);
 
 }  // namespace kw

@@ -1,7 +1,7 @@
-// The reference motion the controller tracks (DESIGN §4; Lee, Kim & Lee 2010): a walk cut into
-// steps, made endless by cycling its steady steps. After the clip's own frames it repeats its last
-// complete pair of swing steps (a left and a right, the steady gait), each repetition attached by
-// a horizontal translation only.
+// The reference motion the controller tracks (docs/design.md §4; Lee, Kim & Lee 2010): a walk cut
+// into steps, made endless by cycling its steady steps. After the clip's own frames it repeats its
+// last complete pair of swing steps (a left and a right, the steady gait), each repetition attached
+// by a horizontal translation only.
 #pragma once
 
 #include <vector>
@@ -32,7 +32,7 @@ class ReferenceMotion {
   // horizontal root displacement of one cycle, m
   const Vec3& cycle_displacement() const { return cycle_shift_; }
 
-  // The same walk reflected in its sagittal plane, left and right swapped (DESIGN §4).
+  // The same walk reflected in its sagittal plane, left and right swapped (docs/design.md §4).
   ReferenceMotion mirrored(const Skeleton& skeleton) const;
 
  private:

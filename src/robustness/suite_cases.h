@@ -4,7 +4,7 @@
 //
 // Groups and what each case changes from the plain walk:
 //   base        the walk itself, long enough to show a stable cycle rather than a lucky 20 s;
-//   offset      the reference modulated at P + an offset along one axis (DESIGN §7);
+//   offset      the reference modulated at P + an offset along one axis (docs/design.md §7);
 //   push        one named push at the chest, started at a phase of a step;
 //   contact     the floor's friction, or the contact stiffness (MuJoCo's solref time constant);
 //   upper_body  the upper body held still, or driven by a performance through the live loop;

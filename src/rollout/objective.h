@@ -1,5 +1,5 @@
-// The optimisation objective (Lee & Kwon 2017 §5, eq. 1; DESIGN §8), evaluated exactly as the
-// optimiser does: 10 s on the reference and 10 s on its mirror (starting on the other foot),
+// The optimisation objective (Lee & Kwon 2017 §5, eq. 1; docs/design.md §8), evaluated exactly as
+// the optimiser does: 10 s on the reference and 10 s on its mirror (starting on the other foot),
 // E = w1·E_balance + w2·E_track + w3·‖θ‖ with w = (2000, 1, 1).
 //
 // E_balance per half: 0 without a fall, else 1.5 + the fraction of the half left when it fell, so

@@ -1,4 +1,5 @@
-// Pushes: the only outside force a reported run may see, always named and logged (DESIGN §3).
+// Pushes: the only outside force a reported run may see, always named and logged
+// (docs/design.md §3).
 #pragma once
 
 #include <string>

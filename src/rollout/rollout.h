@@ -1,7 +1,7 @@
-// A rollout: the walking controller driving the simulated biped for a span of time (DESIGN §5,
-// §6): target poses at 30 Hz, desired accelerations and hybrid-dynamics torques at 900 Hz. The
-// only outside forces are named pushes. The one loop behind `walk`, the objective and the
-// benchmarks.
+// A rollout: the walking controller driving the simulated biped for a span of time
+// (docs/design.md §5, §6): target poses at 30 Hz, desired accelerations and hybrid-dynamics torques
+// at 900 Hz. The only outside forces are named pushes. The one loop behind `walk`, the objective
+// and the benchmarks.
 #pragma once
 
 #include <functional>

@@ -1,7 +1,7 @@
-// E_track (Lee & Kwon 2017, eq. 1; DESIGN §8): per 30 Hz frame, a weighted sum of squared joint
-// rotation errors between the simulated and the reference pose, the squared root height error and
-// the squared error of the root's horizontal velocity (each in its own heading frame), so a walk
-// that tracks the poses but shuffles along slowly does not score as a good one.
+// E_track (Lee & Kwon 2017, eq. 1; docs/design.md §8): per 30 Hz frame, a weighted sum of squared
+// joint rotation errors between the simulated and the reference pose, the squared root height error
+// and the squared error of the root's horizontal velocity (each in its own heading frame), so a
+// walk that tracks the poses but shuffles along slowly does not score as a good one.
 #pragma once
 
 #include "kinematics/pose.h"

@@ -1,4 +1,4 @@
-// The walking biped, one 30 Hz control frame at a time (DESIGN §5, §6, §9): the walking
+// The walking biped, one 30 Hz control frame at a time (docs/design.md §5, §6, §9): the walking
 // controller's target pose, then 30 physics steps of desired accelerations and hybrid-dynamics
 // torques. The one loop behind rollouts, objectives, live play and the games; only named pushes
 // act from outside.
@@ -39,7 +39,7 @@ class Walker {
   void reset(int start_frame, const Vec3* place = nullptr, double yaw = 0.0);
 
   // An edit of each reference frame before the feedback rules (live input: the person's upper
-  // body and knee bend, DESIGN §9); empty for none.
+  // body and knee bend, docs/design.md §9); empty for none.
   void set_reference_edit(std::function<void(Pose&)> edit) {
     controller_.set_reference_edit(std::move(edit));
   }

@@ -1,5 +1,6 @@
-// Deciding that a simulated biped has fallen, or that its simulation has diverged (DESIGN §6;
-// STYLE "a diverged simulation is detected and reported as a fall, not a crash").
+// Deciding that a simulated biped has fallen, or that its simulation has diverged
+// (docs/design.md §8, "A fall"; STYLE "a diverged simulation is detected and reported as a fall,
+// not a crash").
 //
 // Checked in this order, the first that applies is reported:
 //   1. a NaN or infinity in qpos, qvel or qacc;

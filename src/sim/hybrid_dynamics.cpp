@@ -15,7 +15,7 @@ HybridDynamics::HybridDynamics(const Simulation& sim, const HybridDynamicsOption
 
   // mj_step2 integrates with Euler (RK4 would silently fall back to it) or the implicit
   // integrator, and only Euler without damping keeps the step's accelerations mj_inverse's
-  // (DESIGN §6)
+  // (docs/design.md §6)
   if (m->opt.integrator != mjINT_EULER)
     throw std::invalid_argument("HybridDynamics: the model must use the Euler integrator");
   for (int i = 0; i < m->nv; ++i)
@@ -245,7 +245,7 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
   assert(m->nv == nv_ && qacc_desired.size() == nv_);
   HybridStepResult result;
 
-  // position and velocity stages at the current state (DESIGN §6)
+  // position and velocity stages at the current state (docs/design.md §6)
   mj_step1(m, d);
   find_coupled_dofs(m, d);
   const int nd = static_cast<int>(active_dofs_.size());
@@ -267,7 +267,7 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
   for (int a = 0; a < nd; ++a) d->qacc[active_dofs_[a]] = dq_[a];
 
   // Newton on the free accelerations: MuJoCo's inverse dynamics, contacts included, must need no
-  // force on the dynamic rows (DESIGN §6)
+  // force on the dynamic rows (docs/design.md §6)
   double residual = 0.0;
   for (int iteration = 0;; ++iteration) {
     // position/velocity stages are current from mj_step1; sensors are not needed
@@ -302,7 +302,7 @@ HybridStepResult HybridDynamics::step(Simulation& sim, const Eigen::VectorXd& qa
     ++result.torque_limit_hits;
   }
 
-  // qfrc_applied persists between steps: rewrite all of it; nothing on the root (DESIGN §3)
+  // qfrc_applied persists between steps: rewrite all of it; nothing on the root (docs/design.md §3)
   for (int i = 0; i < nv_; ++i) d->qfrc_applied[i] = tau_[i];
   for (int i : dynamic_dofs_) {
     assert(tau_[i] == 0.0);

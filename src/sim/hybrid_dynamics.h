@@ -1,6 +1,6 @@
-// Hybrid dynamics (DESIGN §6; Lee, Kim & Lee 2010, §5): the root moves freely, every internal
-// joint has its acceleration prescribed, and the joint torques that realise those accelerations
-// are found with MuJoCo's own inverse dynamics, contacts included.
+// Hybrid dynamics (docs/design.md §6; Lee, Kim & Lee 2010, §5): the root moves freely, every
+// internal joint has its acceleration prescribed, and the joint torques that realise those
+// accelerations are found with MuJoCo's own inverse dynamics, contacts included.
 //
 // With M q̈ + c = [0; τ] + Jᵀf split into dynamic rows d (the free root, and any DoF that is not
 // the character's, e.g. a game object) and prescribed rows p (the character's internal joints),
@@ -25,7 +25,7 @@
 //   5. mj_step2: MuJoCo's forward solve, which reproduces q̈_p (where no limit bound) because
 //      its soft contact model is the exact inverse of mj_inverse's, then Euler integration.
 // A lagged contact force f does not work: MuJoCo's soft contacts cancel most of a torque whose
-// far side touches the ground within the same step (DESIGN §6, "what is known").
+// far side touches the ground within the same step (docs/design.md §6, "what is known").
 //
 // Requirements, checked by the constructor: Euler integration (mj_step2 integrates with Euler,
 // and other integrators' accelerations differ from mj_inverse's) and no joint damping (Euler

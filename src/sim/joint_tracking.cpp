@@ -62,7 +62,7 @@ void desired_accelerations(const Simulation& sim, const TrackingTarget& target,
   assert(static_cast<int>(target.angular_velocity.size()) == sk.size());
   assert(static_cast<int>(target.angular_acceleration.size()) == sk.size());
   if (qacc.size() != nv) qacc.resize(nv);
-  // the root is not servoed: its acceleration comes out of the hybrid dynamics (DESIGN §6)
+  // the root is not servoed: its acceleration comes out of the hybrid dynamics (docs/design.md §6)
   qacc.setZero();
 
   for (int b = 1; b < sk.size(); ++b) {
@@ -77,7 +77,7 @@ void desired_accelerations(const Simulation& sim, const TrackingTarget& target,
 
     if (body.joint == JointType::kBall) {
       const Quat q_sim(q[0], q[1], q[2], q[3]);
-      // error in the current child frame, which is qvel's (DESIGN §6 pitfalls)
+      // error in the current child frame, which is qvel's (docs/design.md §6 pitfalls)
       const Vec3 err = local_rotation_between(q_sim, q_target);
       // target rates live in the target child frame: rotate them into the current one
       const Mat3 target_to_sim = (q_sim.conjugate() * q_target).normalized().toRotationMatrix();

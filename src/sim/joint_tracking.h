@@ -1,5 +1,5 @@
 // Desired joint accelerations that servo the simulated character toward a target pose
-// (DESIGN §6; Lee, Kim & Lee 2010, §5):
+// (docs/design.md §6; Lee, Kim & Lee 2010, §5):
 //
 //   q̈_d = Kt · log(R_simᵀ R_target) + Dt · (ω_target − ω_sim) + ω̇_target
 //
@@ -18,7 +18,7 @@
 namespace kw {
 
 struct TrackingGains {
-  // stiffness Kt, 1/s² (rad/s² per rad of error). DESIGN §6 suggests 20–40 (the 2010 model);
+  // stiffness Kt, 1/s² (rad/s² per rad of error). The 2010 model used 20–40 (docs/design.md §6);
   // on this character the walk needs 120: at 30 the joints lag the stance and swing motion so
   // far that no θ found by search walks more than ~3 s (docs/walking.md)
   double kt = 120.0;
@@ -48,7 +48,7 @@ struct TrackingTarget {
 };
 
 // The tracking target at `cur` from three consecutive target poses `dt` seconds apart (the 30 Hz
-// target poses, DESIGN §6), by central differences of the local rotations:
+// target poses, docs/design.md §6), by central differences of the local rotations:
 //   ω = (log(cur⁻¹ next) + log(prev⁻¹ cur)) / (2 dt),  ω̇ = (log(cur⁻¹ next) − log(prev⁻¹ cur)) /
 //   dt².
 // Both logs are the same vector in prev's, cur's and next's frames along a constant-rate rotation,

@@ -1,7 +1,8 @@
 // Loading the generated MJCF (mjcf.h) into MuJoCo, and moving poses between the skeleton's
 // representation (kinematics/pose.h) and MuJoCo's generalised coordinates.
 //
-// qpos layout per joint, always found through jnt_qposadr (never assumed contiguous, DESIGN §6):
+// qpos layout per joint, always found through jnt_qposadr (never assumed contiguous,
+// docs/design.md §6):
 //   free root: world position (x, y, z), then world orientation (w, x, y, z);
 //   ball: rotation relative to the parent (w, x, y, z);
 //   hinge: angle about the hinge axis, rad.

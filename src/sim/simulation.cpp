@@ -84,7 +84,7 @@ void Simulation::reset(const Pose& pose, const Pose* next, double dt) {
   pose_to_qpos(*skeleton_, map_, pose, d->qpos);
   if (next) {
     // mj_differentiatePos uses qvel's conventions: free linear world-frame, angular in the
-    // body (child) frame from the quaternion difference, hinges the angle rate (DESIGN §6)
+    // body (child) frame from the quaternion difference, hinges the angle rate (docs/design.md §6)
     std::vector<double> qpos_next = copy_of(d->qpos, m->nq);
     pose_to_qpos(*skeleton_, map_, *next, qpos_next.data());
     mj_differentiatePos(m, d->qvel, dt, d->qpos, qpos_next.data());
@@ -216,7 +216,8 @@ void step_with_torques(Simulation& sim, const Eigen::VectorXd& tau) {
   const mjModel* m = sim.model();
   mjData* d = sim.data();
   assert(tau.size() == m->nv);
-  // qfrc_applied persists between steps: rewrite all of it, the root's rows zero (DESIGN §3)
+  // qfrc_applied persists between steps: rewrite all of it, the root's rows zero
+  // (docs/design.md §3)
   std::fill(d->qfrc_applied, d->qfrc_applied + m->nv, 0.0);
   for (int i : sim.internal_dofs()) d->qfrc_applied[i] = tau[i];
   mj_step(m, d);

@@ -1,5 +1,5 @@
 // One simulated world: a shared, constant MuJoCo model and this simulation's own mutable state
-// (DESIGN §6, STYLE "model vs state").
+// (docs/design.md §6, STYLE "model vs state").
 //
 // The model (`const mjModel*`) and the skeleton are never modified, so any number of Simulations,
 // in any number of threads, may share one of each; each Simulation owns its mjData. A Simulation
@@ -123,7 +123,8 @@ class Simulation {
 
 // Plain forward step with joint torques `tau` (nv entries, N m for hinges and ball joints' three
 // components): writes them to qfrc_applied, except the free root's six entries and any DoF that is
-// not the character's, which are set to zero (no force on the root, DESIGN §3), then mj_step.
+// not the character's, which are set to zero (no force on the root, docs/design.md §3), then
+// mj_step.
 void step_with_torques(Simulation& sim, const Eigen::VectorXd& tau);
 
 }  // namespace kw

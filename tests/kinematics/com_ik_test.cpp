@@ -12,7 +12,7 @@
 namespace kw {
 namespace {
 
-// the grid's corner and edge offsets (DESIGN §7), heading frame (forward, left), m
+// the grid's corner and edge offsets (docs/design.md §7), heading frame (forward, left), m
 const Vec3 kOffsets[] = {{0.2, 0, 0},   {-0.2, 0, 0},    {0, 0.2, 0},    {0, -0.2, 0},
                          {0.2, 0.2, 0}, {-0.2, -0.2, 0}, {0.2, -0.2, 0}, {-0.2, 0.2, 0}};
 

@@ -30,7 +30,8 @@ TEST(BaseWalk, MeasuresLikeANormalHumanWalk) {
   EXPECT_GE(s.cadence_spm, 95.0);
   EXPECT_LE(s.cadence_spm, 120.0);
   EXPECT_LE(s.foot_slide_m, 0.02);
-  // knee: swing peak 60-65 deg, loading response 15-20 deg (DESIGN §4), with a few degrees' slack
+  // knee: swing peak 60-65 deg, loading response 15-20 deg (docs/design.md §4), with a few
+  // degrees' slack
   EXPECT_GE(s.knee_flexion_max_deg, 55.0);
   EXPECT_LE(s.knee_flexion_max_deg, 70.0);
   EXPECT_GE(s.knee_flexion_stance_max_deg, 10.0);

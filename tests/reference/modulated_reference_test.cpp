@@ -17,8 +17,8 @@ const Skeleton& character() {
 
 class GridCorner : public ::testing::TestWithParam<ModulationParams> {};
 
-// Every frame at the grid's corners (DESIGN §7): upper-body CM within 5 mm of the request, feet
-// within 1 cm of where they were, pelvis lowered by |P_y|.
+// Every frame at the grid's corners (docs/design.md §7): upper-body CM within 5 mm of the request,
+// feet within 1 cm of where they were, pelvis lowered by |P_y|.
 TEST_P(GridCorner, ReachesTheRequestedOffsetOnEveryFrame) {
   const ModulationParams P = GetParam();
   const Motion base = synthesize_base_walk(character());
