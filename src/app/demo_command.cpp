@@ -58,9 +58,8 @@ void add_demo_command(CLI::App& app) {
     std::printf(
         "next: ./kw walk (the 20 s evaluation), ./kw render --out out/walk.png (pictures)\n");
     if (*no_viewer) return;
-    // the shipped table (docs/optimization.md) when the checkout has it, else the baseline θ
-    if (!play->baseline && std::filesystem::exists(default_param_table_path()))
-      play->params = default_param_table_path();
+    // the shipped table when the checkout has it, else the baseline θ (as play chooses)
+    *play = with_default_controller(*play);
     std::printf("playing the mixed routine (%s, θ from %s)\n", play->fast ? "fast" : "real time",
                 play->params.empty() ? "the baseline" : play->params.c_str());
     std::fflush(stdout);

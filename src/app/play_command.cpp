@@ -110,6 +110,17 @@ class PaceMeter {
   double fps_ = 0.0;
 };
 
+// the θ source in words, for the "controller:" line on stderr
+std::string describe_controller(const PlayArgs& a, const ParamTable* table) {
+  if (table) {
+    long successful = 0;
+    for (const TablePoint& p : table->points) successful += p.success;
+    return "table " + a.params + " (" + std::to_string(successful) + " of " +
+           std::to_string(table->points.size()) + " points successful)";
+  }
+  return a.theta.empty() ? "baseline θ" : "θ file " + a.theta;
+}
+
 std::string join_names(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -137,11 +148,21 @@ PerformerCopy parse_copy(const std::string& text) {
   return c;
 }
 
-void run_play(const PlayArgs& a) {
-  if (a.input.empty()) throw InputError("--input", 0, "give a file, routine:NAME or 'ws'");
-  bool live = a.input == "ws";
-  if (!a.params.empty() + a.baseline + !a.theta.empty() > 1)
+PlayArgs with_default_controller(PlayArgs args) {
+  if (!args.params.empty() || args.baseline || !args.theta.empty()) return args;
+  if (std::filesystem::exists(default_param_table_path()))
+    args.params = default_param_table_path();
+  else
+    args.baseline = true;
+  return args;
+}
+
+void run_play(const PlayArgs& args) {
+  if (args.input.empty()) throw InputError("--input", 0, "give a file, routine:NAME or 'ws'");
+  if (!args.params.empty() + args.baseline + !args.theta.empty() > 1)
     throw InputError("--params", 0, "use one of --params, --theta or --baseline");
+  const PlayArgs a = with_default_controller(args);
+  bool live = a.input == "ws";
   Skeleton skeleton = make_character();
   if (a.game != "none") parse_game(a.game);  // refuse an unknown name before any work
   auto walk = std::make_shared<const ReferenceMotion>(
@@ -154,12 +175,14 @@ void run_play(const PlayArgs& a) {
     theta = ThetaSource(file.theta);
     apply_controller(file.controller, 0.0, -1.0, options.rollout);
   }
+  std::shared_ptr<const ParamTable> table;
   if (!a.params.empty()) {
     // the table with the controller it was optimised under
-    auto table = std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton));
+    table = std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton));
     apply_controller(table_controller(*table, a.params), 0.0, -1.0, options.rollout);
     theta = ThetaSource(table);
   }
+  std::fprintf(stderr, "[kw] controller: %s\n", describe_controller(a, table.get()).c_str());
   options.copy = parse_copy(a.copy);
   GameWorld world = make_game_world(skeleton, walk, theta, a.game, a.seed, options);
 
@@ -302,6 +325,7 @@ void run_play(const PlayArgs& a) {
   out["controller"] = theta.parameterized() ? "parameterized"
                       : a.theta.empty()     ? "baseline"
                                             : "theta:" + a.theta;
+  if (table) out["table"] = a.params;
   out["controller_settings"] = controller_json(options.rollout);
   out["copy"] = a.copy;
   out["frames"] = s.frames;
@@ -376,11 +400,12 @@ void add_play_command(CLI::App& app) {
                   "a BVH input's length unit (m, cm, mm, inch, cmu; guessed)");
   cmd->add_option("--up", a->bvh_up, "a BVH input's up axis, y or z (default: guessed)");
   cmd->add_option("--map", a->bvh_map, "a name table for a BVH input (docs/foundation.md)");
-  cmd->add_option("--params", a->params, "parameter table (θ blended at the person's P)");
+  cmd->add_option("--params", a->params,
+                  "parameter table, θ blended at the person's P (default: the shipped " +
+                      default_param_table_path() + ")");
   cmd->add_option("--theta", a->theta,
                   "one θ for every P (a kw tune output or the ten named gains, JSON)");
-  cmd->add_flag("--baseline", a->baseline,
-                "the baseline θ for every P (the default without --params)");
+  cmd->add_flag("--baseline", a->baseline, "the baseline θ for every P instead of the table");
   cmd->add_flag("--fast", a->fast, "as fast as possible (same results), not paced to the clock");
   cmd->add_option("--seconds", a->seconds, "play this long (default: the file's length)");
   cmd->add_flag("--loop", a->loop, "start the file over at its end");

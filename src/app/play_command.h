@@ -10,11 +10,12 @@ struct PlayArgs {
   // performer/performance_script.h) or "ws" (live poses over the WebSocket)
   std::string input;
   std::string format = "auto";
-  std::string params;
-  bool baseline = false;
-  std::string theta;     // a θ file (kw tune), one θ for every P
-  bool fast = false;     // as fast as possible instead of paced to the clock
-  double seconds = 0.0;  // 0: the input's length (forever for "ws")
+  // the θ source, at most one of them; none: the shipped table (with_default_controller)
+  std::string params;     // a parameter table, θ blended at the person's P
+  bool baseline = false;  // the baseline θ for every P
+  std::string theta;      // a θ file (kw tune), one θ for every P
+  bool fast = false;      // as fast as possible instead of paced to the clock
+  double seconds = 0.0;   // 0: the input's length (forever for "ws")
   bool loop = false;
   std::string record;
   bool json = false;
@@ -31,6 +32,10 @@ struct PlayArgs {
   // how a BVH input is read (bvh/bvh_import.h): its unit, up axis, a name table; empty: guessed
   std::string bvh_unit, bvh_up, bvh_map;
 };
+
+// `args` with the θ source filled in when none is named: the shipped table
+// (default_param_table_path(), docs/optimization.md) when the checkout has it, else the baseline.
+PlayArgs with_default_controller(PlayArgs args);
 
 // Plays and prints the result (one JSON line; a summary line before it unless args.json).
 // Throws InputError for bad arguments or input.

@@ -14,8 +14,9 @@ set_tests_properties(cli.bad_option_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.play_json COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --fast --seconds 4 --json)
 set_tests_properties(cli.play_json PROPERTIES PASS_REGULAR_EXPRESSION
   "\"P_max\".*\"P_mean\".*\"calibrated\":true.*\"falls\".*\"frames\":120.*\"input_frames_reused\".*\"latency_ms_p50\".*\"latency_ms_p99\".*\"pelvis_offset_error_m\".*\"realtime_factor\".*\"upper_body_error_deg\"")
-# --copy none: the walk alone, nothing of the person (it walks the whole file); a bad part refused
-add_test(NAME cli.play_copy_none COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/mixed.csv --copy none --fast --json)
+# --copy none: the walk alone, nothing of the person (the baseline θ walks the whole file; the
+# default table's P = 0 θ falls twice in it, docs/live.md); a bad part refused
+add_test(NAME cli.play_copy_none COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/mixed.csv --copy none --baseline --fast --json)
 set_tests_properties(cli.play_copy_none PROPERTIES PASS_REGULAR_EXPRESSION "\"copy\":\"none\".*\"falls\":0,")
 add_test(NAME cli.play_bad_copy_is_an_error COMMAND kinectwalker play --input routine:wave --copy arms,legs)
 set_tests_properties(cli.play_bad_copy_is_an_error PROPERTIES WILL_FAIL TRUE)
@@ -86,6 +87,17 @@ add_test(NAME cli.demo_prints_the_viewer_url
          COMMAND kinectwalker demo --fast --seconds 2 --serve 127.0.0.1:0)
 set_tests_properties(cli.demo_prints_the_viewer_url PROPERTIES PASS_REGULAR_EXPRESSION
   "base walk .*from [^)]*data/params/paper_grid_robust\\.json\\).*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
+# play without a θ source plays the shipped table (the one demo plays) and says so on stderr and
+# in its JSON; --baseline opts out, and then no table is named
+add_test(NAME cli.play_defaults_to_the_shipped_table
+         COMMAND kinectwalker play --input routine:wave --seconds 1 --fast --json)
+set_tests_properties(cli.play_defaults_to_the_shipped_table PROPERTIES PASS_REGULAR_EXPRESSION
+  "controller: table [^\n]*data/params/paper_grid_robust\\.json \\(45 of 45 points successful\\).*\"controller\":\"parameterized\".*\"table\":\"[^\"]*data/params/paper_grid_robust\\.json\"")
+add_test(NAME cli.play_baseline_opts_out_of_the_table
+         COMMAND kinectwalker play --input routine:wave --seconds 1 --fast --json --baseline)
+set_tests_properties(cli.play_baseline_opts_out_of_the_table PROPERTIES
+  PASS_REGULAR_EXPRESSION "controller: baseline .*\"controller\":\"baseline\""
+  FAIL_REGULAR_EXPRESSION "\"table\":")
 add_test(NAME cli.unknown_routine_is_an_error COMMAND kinectwalker play --input routine:nope)
 set_tests_properties(cli.unknown_routine_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.render_performance
