@@ -202,13 +202,21 @@ async function viewerChecks() {
   // push, game and recording messages are accepted (no error back)
   await page.fill('#push-force', '120');
   await page.click('#push');
+  check(await page.inputValue('#game') === 'none' && !(await last()).game,
+    `the game chooser shows none while no game is played (${await page.inputValue('#game')})`);
   await page.selectOption('#game', 'stones');
+  const stones = await until('the game switch', async () => (await last()).game &&
+    (await last()).game.name === 'stones', 5000).catch(() => false);
+  check(stones && await page.inputValue('#game') === 'stones',
+    `game chooser: the server now plays ${stones ? 'stones' : (await last()).game}, the chooser shows ${await page.inputValue('#game')}`);
   await page.selectOption('#recording', 'wave');
   const src = await until('the recording switch', async () => /wave/.test((await last()).input_health.source) &&
     (await last()).input_health.source, 5000).catch(() => null);
   check(src !== null, `recording chooser: the server now plays ${src}`);
 
-  // the server restarts: the page reconnects by itself
+  // the server restarts: the page reconnects by itself. The game chooser keeps the focus of a
+  // choice made in it (focused is not choosing: it must still follow the server, below)
+  await page.focus('#game');
   await stop(server);
   await sleep(500);
   const again = await startServer(['--input', 'routine:stand', '--loop', '--game', 'boxes',
@@ -216,11 +224,12 @@ async function viewerChecks() {
   const reconnected = await until('the reconnect', () => page.evaluate(() => window.kwViewer.stats.connects >= 2 &&
     window.kwViewer.stats.last.input_health.source.includes('stand')), 15000).catch(() => false);
   check(reconnected, 'the page reconnects after a server restart and shows the new stream');
-  // the game chooser shows the game the server plays (started with --game, not chosen here)
-  await page.click('#status');  // nothing focused: the chooser follows the state
+  // the game chooser shows the game the server plays (started with --game, not chosen here),
+  // although it has had the focus all along
+  const focused = await page.evaluate(() => document.activeElement.id);
   const chooser = await until('the game chooser', async () => (await page.inputValue('#game')) === 'boxes',
     5000).catch(() => false);
-  check(chooser, `the game chooser shows the server's game (${await page.inputValue('#game')})`);
+  check(chooser, `the game chooser shows the server's game (${await page.inputValue('#game')}; focus on #${focused})`);
   await stop(again);
   const serverErrors = await page.evaluate(() => window.kwViewer.stats.errors);
   check(serverErrors.length === 0, `no error replies from the server (${JSON.stringify(serverErrors).slice(0, 200)})`);

@@ -55,6 +55,34 @@ const connection = new Connection({
   },
 });
 
+// A chooser that shows what the server reports (the game it plays, also one started with
+// `kw play --game`; the controller in use): it follows every state, except while the user is
+// choosing in it, and after a choice it shows that choice until the server's state agrees (or 3 s
+// pass, when the server's value wins again). Being focused is not choosing: a chooser the user
+// picked from keeps the focus, and must still follow a game the server changes afterwards.
+function serverChooser(select, onChoice) {
+  let choosingSince = null;  // the user opened it (pointer or key), not yet chosen or left
+  let pending = null, pendingSince = 0;
+  const choosing = () => choosingSince !== null && performance.now() - choosingSince < 10000;
+  select.addEventListener('pointerdown', () => { choosingSince = performance.now(); });
+  select.addEventListener('keydown', () => { choosingSince = performance.now(); });
+  select.addEventListener('blur', () => { choosingSince = null; });
+  select.addEventListener('change', () => {
+    choosingSince = null;
+    pending = select.value;
+    pendingSince = performance.now();
+    onChoice(select.value);
+  });
+  return {
+    show(value) {
+      if (pending !== null && (value === pending || performance.now() - pendingSince > 3000)) pending = null;
+      if (!choosing() && pending === null && select.value !== value) select.value = value;
+    },
+  };
+}
+const gameChooser = serverChooser($('game'), (name) => send('game', { name }));
+const controllerChooser = serverChooser($('controller'), (controller) => send('controller', { controller }));
+
 function statusLine(s) {
   const h = s.input_health || {};
   const f = (v, d = 1) => (typeof v === 'number' ? v.toFixed(d) : '—');
@@ -77,9 +105,8 @@ function frame() {
     view.setState(latest);
     $('status').textContent = statusLine(latest);
     $('pause').textContent = latest.paused ? 'resume' : 'pause';
-    if (document.activeElement !== $('controller')) $('controller').value = latest.controller;
-    // the game being played, also one started with `kw play --game` ("none" without one)
-    if (document.activeElement !== $('game')) $('game').value = latest.game ? latest.game.name : 'none';
+    controllerChooser.show(latest.controller);
+    gameChooser.show(latest.game ? latest.game.name : 'none');  // "none" without a game
     latest = null;
   }
   view.render();
@@ -102,13 +129,11 @@ function send(command, fields) {
 }
 $('pause').onclick = () => send(stats.last && stats.last.paused ? 'resume' : 'pause');
 $('reset').onclick = () => send('reset');
-$('controller').onchange = (e) => send('controller', { controller: e.target.value });
 $('push-direction').oninput = (e) => { $('push-direction-out').textContent = `${e.target.value}°`; };
 $('push').onclick = () => send('push', {
   direction_deg: Number($('push-direction').value), force_n: Number($('push-force').value),
   duration_s: 0.2,
 });
-$('game').onchange = (e) => send('game', { name: e.target.value });
 $('recording').onchange = (e) => send('recording', { name: e.target.value });
 // boxes and guns: F fires the right gun, D the left (docs/protocol.md, "fire")
 window.addEventListener('keydown', (e) => {
