@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The loaded-leg research options side by side on the robustness suite (docs/walking.md, "Loaded
+# legs"): one line per configuration, "θ options : walked/cases, max push forward/back/left/right
+# N, p99 torque N m", from `./kw robustness --json`. Extra arguments go to every run (e.g.
+# --threads 1). KW=path/to/kinectwalker skips ./kw's rebuild.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+KW=${KW:-./kw}
+plausible="--reference data/base_walk_plausible.bvh --controller mended"
+configs=(
+  "baseline|"
+  "baseline|$plausible"
+  "baseline|$plausible --compliance 2,2,0.5"
+  "baseline|$plausible --compliance 5,5,20"
+  "baseline|$plausible --compliance 0.5,0.5,0.2,0.05,swing"
+  "baseline|$plausible --stance-height 1"
+  "baseline|$plausible --flat-stance-foot"
+  "data/theta/robust.json|"
+  "data/theta/robust.json|--flat-stance-foot"
+  "data/theta/robust.json|--compliance 10,10,20"
+  "data/theta/robust.json|--stance-height 1"
+  "data/theta/robust.json|--hold-swing-hip"
+)
+[ -f data/theta/robust_flat_suite.json ] && configs+=("data/theta/robust_flat_suite.json|")
+for c in "${configs[@]}"; do
+  theta=${c%%|*}
+  opts=${c#*|}
+  targ=$([ "$theta" = baseline ] && echo "" || echo "--theta $theta")
+  $KW robustness $targ $opts "$@" --json | python3 -c "
+import json, sys
+d = json.loads(sys.stdin.read().strip().splitlines()[-1])
+p = d['max_push_N']
+print('$theta', '$opts' or '(defaults)', ':', f\"{d['walked']}/{d['cases']}\",
+      f\"push {p['forward']:.0f}/{p['back']:.0f}/{p['left']:.0f}/{p['right']:.0f} N\",
+      f\"p99 {d['p99_torque_nm']:.0f} N m\")"
+done
