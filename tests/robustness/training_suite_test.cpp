@@ -1,0 +1,53 @@
+#include "robustness/training_suite.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "character/character.h"
+#include "motion/retarget.h"
+#include "robustness/suite_cases.h"
+#include "support/test_data.h"
+
+namespace kw {
+namespace {
+
+// 6 offsets, 8 pushes, 2 frictions; none of them a case of the standard suite, so that suite
+// stays a test of what tuning on these did not see
+TEST(TrainingSuite, SixteenCasesNoneOfTheStandardSuite) {
+  const std::vector<SuiteCase> cases = training_suite_cases();
+  ASSERT_EQ(cases.size(), 16u);
+  std::set<std::string> standard;
+  for (const SuiteCase& c : make_suite_cases(default_suite_config())) standard.insert(c.name);
+  int offsets = 0, pushes = 0, contacts = 0;
+  for (const SuiteCase& c : cases) {
+    EXPECT_EQ(standard.count(c.name), 0u) << c.name;
+    offsets += c.group == "offset";
+    pushes += c.group == "push";
+    contacts += c.group == "contact";
+  }
+  EXPECT_EQ(offsets, 6);
+  EXPECT_EQ(pushes, 8);
+  EXPECT_EQ(contacts, 2);
+}
+
+TEST(TrainingSuite, AFallScoresOverAThousandAWalkedCaseNothing) {
+  SuiteWorld w;
+  w.skeleton = make_character();
+  w.model = load_model(make_mjcf(w.skeleton, w.world));
+  w.base_walk = load_motion_bvh(w.skeleton, test::project_data("base_walk.bvh"));
+  w.reference = std::make_shared<const ReferenceMotion>(w.skeleton, w.base_walk);
+  SuiteCase walk;
+  walk.name = "walk";
+  walk.group = "base";
+  walk.length_s = 2.0;
+  // the baseline walks its own reference; every gain zero falls within ~2 s, before 4
+  EXPECT_EQ(training_suite_score(w, {walk}, baseline_theta()), 0.0);
+  walk.length_s = 4.0;
+  const double fell = training_suite_score(w, {walk}, Theta::from_array({}));
+  EXPECT_GT(fell, 1000.0);
+  EXPECT_LT(fell, 2000.0);
+}
+
+}  // namespace
+}  // namespace kw
