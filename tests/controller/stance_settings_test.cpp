@@ -12,16 +12,8 @@ namespace kw {
 namespace {
 
 using testing::character;
+using testing::on_reference;
 using testing::walk;
-
-SimulatedFrame on_reference(int k) {
-  SimulatedFrame s;
-  s.pose = walk()->frame(k);
-  s.global = forward_kinematics(character(), s.pose);
-  s.root_velocity = (walk()->frame(k).root_position - walk()->frame(k - 1).root_position) * 30.0;
-  s.root_velocity.z() = 0;
-  return s;
-}
 
 // the angle between a foot's sole and the floor, rad
 double sole_tilt(const Quat& foot) {

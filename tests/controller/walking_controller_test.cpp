@@ -11,17 +11,9 @@ namespace kw {
 namespace {
 
 using testing::character;
+using testing::on_reference;
 using testing::walk;
 
-// the simulation exactly on the reference at frame k, moving with the reference's velocity
-SimulatedFrame on_reference(int k) {
-  SimulatedFrame s;
-  s.pose = walk()->frame(k);
-  s.global = forward_kinematics(character(), s.pose);
-  s.root_velocity = (walk()->frame(k).root_position - walk()->frame(k - 1).root_position) * 30.0;
-  s.root_velocity.z() = 0;
-  return s;
-}
 
 // mid-swing frame of a right-swing step (the left foot stands)
 int mid_right_swing() {
