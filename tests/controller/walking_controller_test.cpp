@@ -14,7 +14,6 @@ using testing::character;
 using testing::on_reference;
 using testing::walk;
 
-
 // mid-swing frame of a right-swing step (the left foot stands)
 int mid_right_swing() {
   for (int k = 40;; ++k)
