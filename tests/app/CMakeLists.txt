@@ -129,3 +129,13 @@ add_test(NAME cli.walk_applies_theta_mends COMMAND kinectwalker walk --seconds 0
 set_tests_properties(cli.walk_applies_theta_mends PROPERTIES PASS_REGULAR_EXPRESSION "\"feedforward_mended\":true")
 add_test(NAME cli.walk_unknown_mend_is_refused COMMAND kinectwalker walk --seconds 0.5 --controller start_on_moon)
 set_tests_properties(cli.walk_unknown_mend_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "'start_on_moon' is not legacy, mended or a mend")
+# the loaded-leg options (docs/walking.md, "Loaded legs"): a θ file's controller block carries
+# them into the walk, and a bad --compliance is refused
+add_test(NAME cli.theta_file_carries_the_flat_stance_foot COMMAND kinectwalker walk --theta ${PROJECT_SOURCE_DIR}/data/theta/robust_flat_suite.json --seconds 1 --json)
+set_tests_properties(cli.theta_file_carries_the_flat_stance_foot PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":\\{\"flat_stance_foot\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0\\}")
+add_test(NAME cli.compliance_is_recorded COMMAND kinectwalker walk --compliance 2,2,0.5 --seconds 1 --json)
+set_tests_properties(cli.compliance_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"compliance\":\\[2\\.0,2\\.0,0\\.5,0\\.05\\]")
+add_test(NAME cli.bad_compliance_is_an_error COMMAND kinectwalker walk --compliance 1,-2,3 --seconds 1)
+set_tests_properties(cli.bad_compliance_is_an_error PROPERTIES WILL_FAIL TRUE)
