@@ -21,7 +21,13 @@ configs=(
   "data/theta/robust.json|--stance-height 1"
   "data/theta/robust.json|--hold-swing-hip"
 )
-[ -f data/theta/robust_flat_suite.json ] && configs+=("data/theta/robust_flat_suite.json|")
+configs+=(
+  "data/theta/robust_flat_suite.json|"
+  "data/theta/robust_flat_suite.json|--compliance 1,1,1,0.05,swing"
+  "data/theta/robust_flat_suite.json|--compliance 0.5,0.5,0.5,0.05,swing"
+  "data/theta/robust_flat_suite.json|--compliance 0.5,0.5,0.5,0.05,swing:0.05"
+  "data/theta/robust_trailing_leg.json|"
+)
 for c in "${configs[@]}"; do
   theta=${c%%|*}
   opts=${c#*|}

@@ -139,8 +139,9 @@ void add_tune_command(CLI::App& app) {
                   "also score θ on the references at P + each offset (x,y,z;x,y,z;...): E is "
                   "the sum");
   cmd->add_flag("--training-suite", args->training_suite,
-                "also score θ on the training suite (offsets ±2 cm, 150 N pushes, frictions 0.7 "
-                "and 1.2; not the standard suite's cases): 1000 per fall and the share left");
+                "also score θ on the training suite (a 40 s walk, offsets ±2 cm, 150 N pushes, "
+                "frictions 0.7 and 1.2; not the standard suite's cases): 1000 per fall and the "
+                "share left");
   cmd->callback([args] { run_tune(*args); });
 }
 

@@ -29,6 +29,9 @@ nlohmann::json half_json(const RolloutResult& r, double weight_n) {
           {"peak_torque_nm", r.peak_torque},
           {"peak_floor_force_bw", r.peak_floor_force / weight_n},
           {"airborne_share", r.airborne_steps / steps},
+          {"double_support_share", r.double_support_steps / steps},
+          {"peak_torque_double_support_nm", r.peak_torque_double_support},
+          {"peak_torque_single_support_nm", r.peak_torque_single_support},
           {"wall_s", r.wall_s}};
 }
 

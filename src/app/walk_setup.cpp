@@ -47,8 +47,10 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                 "a step extended past its reference end holds the swing hip's last angle");
   cmd->add_option("--compliance", a.compliance,
                   "legs on the floor compliant: apparent inertia of hip, knee, ankle in kg m² and "
-                  "optionally the slow torque's time constant in s (HIP,KNEE,ANKLE[,T]; default "
-                  "off: every joint prescribed)");
+                  "optionally the slow torque's time constant in s; ',swing' for the swing leg "
+                  "only (the trailing foot in double support), ',swing:TD' and the stance leg for "
+                  "TD s after its touchdown (HIP,KNEE,ANKLE[,T][,swing[:TD]]; default off: every "
+                  "joint prescribed)");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller)");
 }
@@ -123,12 +125,14 @@ ControllerChoice controller_from_json(const nlohmann::json& c, const std::string
     l.ankle = v[2].get<double>();
     l.torque_time_constant = v[3].get<double>();
     l.swing_leg_only = flag("compliance_swing_leg_only").value_or(false);
+    l.touchdown_s = number("compliance_touchdown_s", 0.0, 1.0).value_or(0.0);
     choice.compliance = l;
   }
   if (only_these)
     for (const auto& [key, value] : c.items())
       if (key != "kt" && key != "heading_gain" && key != "feedforward_mended" &&
-          key != "compliance" && key != "compliance_swing_leg_only" && key != "flat_stance_foot" &&
+          key != "compliance" && key != "compliance_swing_leg_only" &&
+          key != "compliance_touchdown_s" && key != "flat_stance_foot" &&
           key != "extension_holds_swing_hip" && key != "stance_height_servo")
         throw InputError(source, 0, "unknown " + where + " field '" + key + "'");
   return choice;
@@ -187,6 +191,8 @@ nlohmann::json controller_json(const RolloutOptions& rollout) {
   const LegComplianceSettings& l = rollout.compliance;
   if (l.enabled()) j["compliance"] = {l.hip, l.knee, l.ankle, l.torque_time_constant};
   if (l.enabled() && l.swing_leg_only) j["compliance_swing_leg_only"] = true;
+  if (l.enabled() && l.swing_leg_only && l.touchdown_s > 0.0)
+    j["compliance_touchdown_s"] = l.touchdown_s;
   // the research settings only when on, as the mends
   const ControllerSettings& c = rollout.controller;
   if (c.flat_stance_foot) j["flat_stance_foot"] = true;

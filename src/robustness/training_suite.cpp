@@ -8,6 +8,9 @@ namespace kw {
 
 std::vector<SuiteCase> training_suite_cases() {
   SuiteConfig c;
+  // a long plain walk: a θ that walks every perturbed case but not a stable cycle is no gain
+  // (a third round without it fell in the 120 s walk at 30.5 s, docs/walking.md)
+  c.base_seconds = 40.0;
   c.offset_magnitudes_m = {0.02};
   c.offset_seconds = 8.0;
   c.push_forces_n = {150.0};
@@ -17,10 +20,12 @@ std::vector<SuiteCase> training_suite_cases() {
   c.stiffness_factors = {};
   c.contact_seconds = 8.0;
   std::vector<SuiteCase> cases;
-  // the long base walk and the upper-body and other-reference cases are the standard suite's
-  for (SuiteCase& s : make_suite_cases(c))
-    if (s.group == "offset" || s.group == "push" || s.group == "contact")
+  // the upper-body and other-reference cases are the standard suite's
+  for (SuiteCase& s : make_suite_cases(c)) {
+    if (s.group == "base") s.name = "base_40s";  // not the standard suite's 120 s walk
+    if (s.group == "base" || s.group == "offset" || s.group == "push" || s.group == "contact")
       cases.push_back(std::move(s));
+  }
   return cases;
 }
 

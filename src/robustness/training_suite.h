@@ -11,8 +11,9 @@
 
 namespace kw {
 
-// Offsets ±2 cm along each axis (8 s each), a 150 N × 0.2 s push in each direction at phases
-// 0.1 and 0.6 (3 s walked after it), frictions 0.7 and 1.2 (8 s): 16 cases, ~130 s of walking.
+// A 40 s plain walk, offsets ±2 cm along each axis (8 s each), a 150 N × 0.2 s push in each
+// direction at phases 0.1 and 0.6 (3 s walked after it), frictions 0.7 and 1.2 (8 s): 17 cases,
+// ~170 s of walking.
 std::vector<SuiteCase> training_suite_cases();
 
 // Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 0 for a case walked

@@ -16,10 +16,23 @@ int dof_count(JointType joint) {
 }  // namespace
 
 LegComplianceSettings parse_leg_compliance(const std::string& text) {
-  // a trailing ",swing": the swing leg only
+  // a trailing ",swing" or ",swing:TD": the swing leg only (and the stance leg at touchdown)
   std::string numbers = text;
-  const bool swing_only = numbers.size() > 6 && numbers.substr(numbers.size() - 6) == ",swing";
-  if (swing_only) numbers.resize(numbers.size() - 6);
+  const size_t swing_at = numbers.find(",swing");
+  const bool swing_only = swing_at != std::string::npos;
+  double touchdown_s = 0.0;
+  if (swing_only) {
+    const std::string tail = numbers.substr(swing_at + 6);
+    numbers.resize(swing_at);
+    if (!tail.empty()) {
+      if (tail[0] != ':')
+        throw InputError("--compliance", 0, "expected ',swing' or ',swing:SECONDS' at the end");
+      touchdown_s = parse_number_list(tail.substr(1), 1, "--compliance",
+                                      "the stance leg's touchdown window in s after 'swing:'")[0];
+      if (!(touchdown_s >= 0.0 && touchdown_s <= 1.0))
+        throw InputError("--compliance", 0, "the touchdown window must be in [0, 1] s");
+    }
+  }
   const bool with_time = std::count(numbers.begin(), numbers.end(), ',') == 3;
   const std::vector<double> v = parse_number_list(numbers, with_time ? 4 : 3, "--compliance",
                                                   "HIP,KNEE,ANKLE[,T][,swing] in kg m² (and s)");
@@ -28,6 +41,7 @@ LegComplianceSettings parse_leg_compliance(const std::string& text) {
       throw InputError("--compliance", 0, "each apparent inertia must be in [0, 1e4] kg m²");
   LegComplianceSettings s;
   s.swing_leg_only = swing_only;
+  s.touchdown_s = touchdown_s;
   s.hip = v[0];
   s.knee = v[1];
   s.ankle = v[2];
@@ -58,6 +72,8 @@ void LegCompliance::reset() {
   compliance_.inertia.setZero();
   compliance_.torque.setZero();
   started_ = false;
+  touching_[0] = touching_[1] = true;
+  touchdown_[0] = touchdown_[1] = -1e9;
 }
 
 const JointCompliance& LegCompliance::before_step(const Simulation& sim, int swing) {
@@ -66,7 +82,14 @@ const JointCompliance& LegCompliance::before_step(const Simulation& sim, int swi
   if (!started_) return compliance_;
   for (Side side : {Side::kLeft, Side::kRight}) {
     const int index = side == Side::kLeft ? 0 : 1;
-    if (!sim.foot_contact(side).touching || (settings_.swing_leg_only && index != swing)) continue;
+    const bool touching = sim.foot_contact(side).touching;
+    if (touching && !touching_[index]) touchdown_[index] = sim.time();
+    touching_[index] = touching;
+  }
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const int index = side == Side::kLeft ? 0 : 1;
+    const bool landing = sim.time() - touchdown_[index] < settings_.touchdown_s;
+    if (!touching_[index] || (settings_.swing_leg_only && index != swing && !landing)) continue;
     const LegDofs& l = legs_[index];
     compliance_.inertia.segment(l.hip, l.hip_count).setConstant(settings_.hip);
     compliance_.inertia.segment(l.knee, l.knee_count).setConstant(settings_.knee);

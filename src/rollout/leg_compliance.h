@@ -22,11 +22,14 @@ struct LegComplianceSettings {
   // only the swing leg (the trailing foot still on the floor early in a step), the stance leg
   // prescribed
   bool swing_leg_only = false;
+  // with swing_leg_only: the stance leg too, for this long after its foot touches down, s (the
+  // heel strike's impact then meets a yielding leg, not a strut; 0: never)
+  double touchdown_s = 0.0;
   bool enabled() const { return hip > 0.0 || knee > 0.0 || ankle > 0.0; }
 };
 
-// "HIP,KNEE,ANKLE[,T]" (the command line's --compliance); throws InputError on anything but
-// finite inertias in [0, 1e4] kg m² and 1 ms <= T <= 10 s
+// "HIP,KNEE,ANKLE[,T][,swing[:TD]]" (the command line's --compliance); throws InputError on
+// anything but finite inertias in [0, 1e4] kg m², 1 ms <= T <= 10 s and 0 <= TD <= 1 s
 LegComplianceSettings parse_leg_compliance(const std::string& text);
 
 class LegCompliance {
@@ -34,7 +37,8 @@ class LegCompliance {
   LegCompliance(const Simulation& sim, const LegComplianceSettings& settings);
 
   // This physics step's compliance: the legs whose feet touch the floor now (with
-  // swing_leg_only: the swing leg's, `swing` 0 left, 1 right, -1 none).
+  // swing_leg_only: the swing leg's, `swing` 0 left, 1 right, -1 none, and the stance leg's
+  // within touchdown_s of its touchdown).
   const JointCompliance& before_step(const Simulation& sim, int swing);
   // τ̄ follows the torques the step applied (every internal DoF, prescribed or not, so a joint
   // turning compliant starts from its own torque)
@@ -52,6 +56,8 @@ class LegCompliance {
   };
   LegDofs legs_[2];
   bool started_ = false;
+  bool touching_[2] = {true, true};     // each foot on the floor in the last step
+  double touchdown_[2] = {-1e9, -1e9};  // simulated time each foot last touched down, s
 };
 
 }  // namespace kw

@@ -28,6 +28,11 @@ RolloutResult run_rollout(const Skeleton& sk, const mjModel* model,
     result.peak_torque = std::max(result.peak_torque, f.peak_torque);
     result.peak_floor_force = std::max(result.peak_floor_force, f.peak_floor_force);
     result.airborne_steps += f.airborne_steps;
+    result.double_support_steps += f.double_support_steps;
+    result.peak_torque_double_support =
+        std::max(result.peak_torque_double_support, f.peak_torque_double_support);
+    result.peak_torque_single_support =
+        std::max(result.peak_torque_single_support, f.peak_torque_single_support);
     result.max_newton_iterations = std::max(result.max_newton_iterations, f.newton_iterations);
     result.physics_steps += std::lround(1.0 / (fps * model->opt.timestep));
     if (o.record_every_frames > 0 && k % o.record_every_frames == 0)

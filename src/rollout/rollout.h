@@ -51,6 +51,9 @@ struct RolloutResult {
   // steps with neither foot on the floor
   double peak_floor_force = 0.0;
   long airborne_steps = 0;
+  // and the steps with both feet down, the largest joint torque with two and with one (N m)
+  long double_support_steps = 0;
+  double peak_torque_double_support = 0.0, peak_torque_single_support = 0.0;
   double wall_s = 0.0;
   std::vector<std::vector<double>> qpos;  // recorded frames (record_every_frames)
 };

@@ -140,12 +140,19 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
                   : nullptr);
     if (compliant) compliance_.after_step(dynamics_.torques(), model_->opt.timestep);
     out.torque_limit_hits += step.torque_limit_hits;
-    out.peak_torque = std::max(out.peak_torque, dynamics_.torques().cwiseAbs().maxCoeff());
+    const double peak = dynamics_.torques().cwiseAbs().maxCoeff();
+    out.peak_torque = std::max(out.peak_torque, peak);
     out.newton_iterations = std::max(out.newton_iterations, step.newton_iterations);
     if (options_.measure_floor_force) {
       const FootContact l = sim_.foot_contact(Side::kLeft), r = sim_.foot_contact(Side::kRight);
       out.peak_floor_force = std::max(out.peak_floor_force, l.normal_force + r.normal_force);
       if (!l.touching && !r.touching) ++out.airborne_steps;
+      if (l.touching && r.touching) {
+        ++out.double_support_steps;
+        out.peak_torque_double_support = std::max(out.peak_torque_double_support, peak);
+      } else if (l.touching || r.touching) {
+        out.peak_torque_single_support = std::max(out.peak_torque_single_support, peak);
+      }
     }
     if (step_observer_) step_observer_(sim_);
   }

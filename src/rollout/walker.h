@@ -24,6 +24,11 @@ struct WalkerFrame {
   // step (N, normal, both feet) and the physics steps with neither foot touching
   double peak_floor_force = 0.0;
   int airborne_steps = 0;
+  // and the physics steps with both feet touching, and the largest joint torque in steps with
+  // both feet down and with one (N m): in double support the two prescribed legs close a loop
+  // through the floor, and what they fight over is carried by the joints (docs/walking.md)
+  int double_support_steps = 0;
+  double peak_torque_double_support = 0.0, peak_torque_single_support = 0.0;
 };
 
 class Walker {

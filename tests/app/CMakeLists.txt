@@ -137,5 +137,13 @@ set_tests_properties(cli.theta_file_carries_the_flat_stance_foot PROPERTIES PASS
 add_test(NAME cli.compliance_is_recorded COMMAND kinectwalker walk --compliance 2,2,0.5 --seconds 1 --json)
 set_tests_properties(cli.compliance_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
   "\"compliance\":\\[2\\.0,2\\.0,0\\.5,0\\.05\\]")
+add_test(NAME cli.trailing_leg_compliance_is_recorded
+  COMMAND kinectwalker walk --compliance 0.5,0.5,0.5,swing:0.05 --seconds 1 --json)
+set_tests_properties(cli.trailing_leg_compliance_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"compliance_swing_leg_only\":true,\"compliance_touchdown_s\":0\\.05")
+add_test(NAME cli.shipped_trailing_leg_theta_carries_its_compliance
+  COMMAND kinectwalker walk --theta ${PROJECT_SOURCE_DIR}/data/theta/robust_trailing_leg.json --seconds 1 --json)
+set_tests_properties(cli.shipped_trailing_leg_theta_carries_its_compliance PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_swing_leg_only\":true")
 add_test(NAME cli.bad_compliance_is_an_error COMMAND kinectwalker walk --compliance 1,-2,3 --seconds 1)
 set_tests_properties(cli.bad_compliance_is_an_error PROPERTIES WILL_FAIL TRUE)

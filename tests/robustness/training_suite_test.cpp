@@ -12,20 +12,25 @@
 namespace kw {
 namespace {
 
-// 6 offsets, 8 pushes, 2 frictions; none of them a case of the standard suite, so that suite
-// stays a test of what tuning on these did not see
-TEST(TrainingSuite, SixteenCasesNoneOfTheStandardSuite) {
+// a 40 s walk, 6 offsets, 8 pushes, 2 frictions; none of them a case of the standard suite, so
+// that suite stays a test of what tuning on these did not see
+TEST(TrainingSuite, SeventeenCasesNoneOfTheStandardSuite) {
   const std::vector<SuiteCase> cases = training_suite_cases();
-  ASSERT_EQ(cases.size(), 16u);
+  ASSERT_EQ(cases.size(), 17u);
   std::set<std::string> standard;
   for (const SuiteCase& c : make_suite_cases(default_suite_config())) standard.insert(c.name);
-  int offsets = 0, pushes = 0, contacts = 0;
+  int walks = 0, offsets = 0, pushes = 0, contacts = 0;
   for (const SuiteCase& c : cases) {
     EXPECT_EQ(standard.count(c.name), 0u) << c.name;
+    if (c.group == "base") {
+      ++walks;
+      EXPECT_EQ(c.length_s, 40.0);
+    }
     offsets += c.group == "offset";
     pushes += c.group == "push";
     contacts += c.group == "contact";
   }
+  EXPECT_EQ(walks, 1);
   EXPECT_EQ(offsets, 6);
   EXPECT_EQ(pushes, 8);
   EXPECT_EQ(contacts, 2);

@@ -32,9 +32,16 @@ TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
   const LegComplianceSettings t = parse_leg_compliance("1,1,1,0.2,swing");
   EXPECT_EQ(t.torque_time_constant, 0.2);
   EXPECT_TRUE(t.swing_leg_only);
+  EXPECT_EQ(t.touchdown_s, 0.0);
   EXPECT_TRUE(t.enabled());
+  const LegComplianceSettings u = parse_leg_compliance("0.5,0.5,0.5,swing:0.06");
+  EXPECT_TRUE(u.swing_leg_only);
+  EXPECT_EQ(u.torque_time_constant, 0.05);
+  EXPECT_EQ(u.touchdown_s, 0.06);
   EXPECT_FALSE(LegComplianceSettings{}.enabled());
-  for (const char* bad : {"", "1,2", "1,2,x", "-1,2,3", "1,2,3,0", "1,2,3,20", "1,2,3,4,5"})
+  for (const char* bad :
+       {"", "1,2", "1,2,x", "-1,2,3", "1,2,3,0", "1,2,3,20", "1,2,3,4,5",
+        "1,2,3,swing:", "1,2,3,swing:x", "1,2,3,swing:2", "1,2,3,swingy", "1,2,3,swing:-0.1"})
     EXPECT_THROW(parse_leg_compliance(bad), InputError) << bad;
 }
 
@@ -77,6 +84,38 @@ TEST(LegCompliance, OnlyTheLegsOnTheFloorAfterTheFirstStep) {
   sim.reset(standing);
   mj_forward(sim.model(), sim.data());
   EXPECT_EQ(c.before_step(sim, -1).inertia.sum(), 0.0);
+}
+
+// With a touchdown window the stance leg yields too, from its foot's touchdown for touchdown_s,
+// then it is prescribed again; the swing leg stays compliant on the floor throughout
+TEST(LegCompliance, TheStanceLegYieldsOnlyJustAfterItsTouchdown) {
+  Simulation sim(world().sk, world().model.get());
+  Pose standing = Pose::rest(world().sk, Vec3(0, 0, standing_pelvis_height(world().sk) - 0.001));
+  Pose lifted = standing;
+  lifted.root_position.z() += 0.2;
+  LegComplianceSettings s;
+  s.knee = 2.0;
+  s.swing_leg_only = true;
+  s.touchdown_s = 0.05;
+  LegCompliance c(sim, s);
+  const BodyMap& map = sim.body_map();
+  const Eigen::VectorXd torques = Eigen::VectorXd::Zero(sim.model()->nv);
+  const auto knees = [&](double t, const Pose& pose) {
+    sim.reset(pose);
+    sim.data()->time = t;
+    mj_forward(sim.model(), sim.data());
+    const JointCompliance& j = c.before_step(sim, 1);  // the right leg swings
+    c.after_step(torques, sim.timestep());
+    return std::pair(j.inertia[map.dof_adr[kShinL]], j.inertia[map.dof_adr[kShinR]]);
+  };
+  knees(0.0, standing);  // the first step: no torque history, all prescribed
+  // both feet on the floor since the start: no touchdown seen, the stance knee prescribed
+  EXPECT_EQ(knees(0.1, standing), std::pair(0.0, 2.0));
+  EXPECT_EQ(knees(0.2, lifted), std::pair(0.0, 0.0));
+  // touchdown at 0.3 s: the stance knee yields for 50 ms
+  EXPECT_EQ(knees(0.3, standing), std::pair(2.0, 2.0));
+  EXPECT_EQ(knees(0.34, standing), std::pair(2.0, 2.0));
+  EXPECT_EQ(knees(0.36, standing), std::pair(0.0, 2.0));
 }
 
 TEST(LegCompliance, TheSlowTorqueLowPassesTheAppliedOne) {

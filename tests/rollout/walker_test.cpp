@@ -85,6 +85,32 @@ TEST(Walker, LegacyStepsAreDeterministic) {
   EXPECT_EQ(a.simulation().qpos(), b.simulation().qpos());
 }
 
+// With the floor measured, every physics step counts as flight, single or double support, and the
+// peak torque is the larger of the two supported peaks or a flight step's
+TEST(Walker, TorquePeaksSplitBySupport) {
+  World& w = world();
+  RolloutOptions o;
+  o.measure_floor_force = true;
+  Walker walker(w.sk, w.model.get(), raised_walk(0.0), o);
+  long double_support = 0, airborne = 0;
+  double peak = 0.0, two = 0.0, one = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    const WalkerFrame f = walker.step(baseline_theta());
+    double_support += f.double_support_steps;
+    airborne += f.airborne_steps;
+    peak = std::max(peak, f.peak_torque);
+    two = std::max(two, f.peak_torque_double_support);
+    one = std::max(one, f.peak_torque_single_support);
+  }
+  // the first second of the base walk: two heel strikes, each followed by double support
+  EXPECT_GT(double_support, 0);
+  EXPECT_LT(double_support + airborne, 30 * 30);
+  EXPECT_GT(two, 0.0);
+  EXPECT_GT(one, 0.0);
+  EXPECT_LE(std::max(two, one), peak);
+  if (airborne == 0) EXPECT_EQ(std::max(two, one), peak);
+}
+
 }  // namespace
 }  // namespace kw
 
