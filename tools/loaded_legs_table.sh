@@ -27,6 +27,7 @@ configs+=(
   "data/theta/robust_flat_suite.json|--compliance 0.5,0.5,0.5,0.05,swing"
   "data/theta/robust_flat_suite.json|--compliance 0.5,0.5,0.5,0.05,swing:0.05"
   "data/theta/robust_trailing_leg.json|"
+  "data/theta/trailing_leg_heel_rise.json|"
   "data/theta/robust_trailing_leg.json|--reference data/base_walk_plausible.bvh"
   "data/theta/plausible_trailing_leg.json|--reference data/base_walk_plausible.bvh"
 )
