@@ -45,12 +45,14 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                 "rule 1 aims the stance foot flat on the floor, not at the reference's heel rise");
   cmd->add_flag("--hold-swing-hip", a.hold_swing_hip,
                 "a step extended past its reference end holds the swing hip's last angle");
-  cmd->add_option("--compliance", a.compliance,
-                  "legs on the floor compliant: apparent inertia of hip, knee, ankle in kg m² and "
-                  "optionally the slow torque's time constant in s; ',swing' for the swing leg "
-                  "only (the trailing foot in double support), ',swing:TD' and the stance leg for "
-                  "TD s after its touchdown (HIP,KNEE,ANKLE[,T][,swing[:TD]]; default off: every "
-                  "joint prescribed)");
+  cmd->add_option(
+      "--compliance", a.compliance,
+      "legs on the floor compliant: apparent inertia of hip, knee, ankle in kg m² and "
+      "optionally the slow torque's time constant in s; ',swing' for the swing leg "
+      "only (the trailing foot in double support), ',swing:TD' and the stance leg for "
+      "TD s after its touchdown, ',before:M' and the swing leg from M m above the floor "
+      "(HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M]; default off: every "
+      "joint prescribed)");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller)");
 }
@@ -126,14 +128,16 @@ ControllerChoice controller_from_json(const nlohmann::json& c, const std::string
     l.torque_time_constant = v[3].get<double>();
     l.swing_leg_only = flag("compliance_swing_leg_only").value_or(false);
     l.touchdown_s = number("compliance_touchdown_s", 0.0, 1.0).value_or(0.0);
+    l.before_touchdown_m = number("compliance_before_touchdown_m", 0.0, 0.1).value_or(0.0);
     choice.compliance = l;
   }
   if (only_these)
     for (const auto& [key, value] : c.items())
       if (key != "kt" && key != "heading_gain" && key != "feedforward_mended" &&
           key != "compliance" && key != "compliance_swing_leg_only" &&
-          key != "compliance_touchdown_s" && key != "flat_stance_foot" &&
-          key != "extension_holds_swing_hip" && key != "stance_height_servo")
+          key != "compliance_touchdown_s" && key != "compliance_before_touchdown_m" &&
+          key != "flat_stance_foot" && key != "extension_holds_swing_hip" &&
+          key != "stance_height_servo")
         throw InputError(source, 0, "unknown " + where + " field '" + key + "'");
   return choice;
 }
@@ -193,6 +197,8 @@ nlohmann::json controller_json(const RolloutOptions& rollout) {
   if (l.enabled() && l.swing_leg_only) j["compliance_swing_leg_only"] = true;
   if (l.enabled() && l.swing_leg_only && l.touchdown_s > 0.0)
     j["compliance_touchdown_s"] = l.touchdown_s;
+  if (l.enabled() && l.before_touchdown_m > 0.0)
+    j["compliance_before_touchdown_m"] = l.before_touchdown_m;
   // the research settings only when on, as the mends
   const ControllerSettings& c = rollout.controller;
   if (c.flat_stance_foot) j["flat_stance_foot"] = true;

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/number_list.h"
+#include "core/text_split.h"
 
 namespace kw {
 namespace {
@@ -16,39 +17,50 @@ int dof_count(JointType joint) {
 }  // namespace
 
 LegComplianceSettings parse_leg_compliance(const std::string& text) {
-  // a trailing ",swing" or ",swing:TD": the swing leg only (and the stance leg at touchdown)
-  std::string numbers = text;
-  const size_t swing_at = numbers.find(",swing");
-  const bool swing_only = swing_at != std::string::npos;
-  double touchdown_s = 0.0;
-  if (swing_only) {
-    const std::string tail = numbers.substr(swing_at + 6);
-    numbers.resize(swing_at);
-    if (!tail.empty()) {
-      if (tail[0] != ':')
-        throw InputError("--compliance", 0, "expected ',swing' or ',swing:SECONDS' at the end");
-      touchdown_s = parse_number_list(tail.substr(1), 1, "--compliance",
-                                      "the stance leg's touchdown window in s after 'swing:'")[0];
-      if (!(touchdown_s >= 0.0 && touchdown_s <= 1.0))
-        throw InputError("--compliance", 0, "the touchdown window must be in [0, 1] s");
-    }
-  }
-  const bool with_time = std::count(numbers.begin(), numbers.end(), ',') == 3;
-  const std::vector<double> v = parse_number_list(numbers, with_time ? 4 : 3, "--compliance",
-                                                  "HIP,KNEE,ANKLE[,T][,swing] in kg m² (and s)");
+  // the numbers first, then keywords: "swing", "swing:TD", "before:M"
+  std::vector<std::string> fields;
+  for (std::string_view f : split_fields(text, ',')) fields.emplace_back(f);
+  size_t n = 0;
+  while (n < fields.size() && fields[n].rfind("swing", 0) != 0 && fields[n].rfind("before", 0) != 0)
+    ++n;
+  std::string numbers;
+  for (size_t i = 0; i < n; ++i) numbers += (i ? "," : "") + fields[i];
+  const std::vector<double> v =
+      parse_number_list(numbers, n == 4 ? 4 : 3, "--compliance",
+                        "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M] in kg m² (and s, m)");
+  LegComplianceSettings s;
   for (int i = 0; i < 3; ++i)
     if (!(v[i] >= 0.0 && v[i] <= 1e4))
       throw InputError("--compliance", 0, "each apparent inertia must be in [0, 1e4] kg m²");
-  LegComplianceSettings s;
-  s.swing_leg_only = swing_only;
-  s.touchdown_s = touchdown_s;
   s.hip = v[0];
   s.knee = v[1];
   s.ankle = v[2];
-  if (with_time) {
+  if (n == 4) {
     if (!(v[3] >= 1e-3 && v[3] <= 10.0))
       throw InputError("--compliance", 0, "the time constant must be in [0.001, 10] s");
     s.torque_time_constant = v[3];
+  }
+  // "NAME" or "NAME:VALUE", VALUE within [0, most]
+  const auto value = [](const std::string& field, size_t name_length, double most,
+                        const std::string& what, const std::string& range) {
+    if (field.size() == name_length) return 0.0;
+    if (field[name_length] != ':')
+      throw InputError("--compliance", 0,
+                       "expected ',swing', ',swing:SECONDS' or ',before:METRES'");
+    const double x = parse_number_list(field.substr(name_length + 1), 1, "--compliance", what)[0];
+    if (!(x >= 0.0 && x <= most))
+      throw InputError("--compliance", 0, what + " must be in [0, " + range);
+    return x;
+  };
+  for (size_t i = n; i < fields.size(); ++i) {
+    if (fields[i].rfind("swing", 0) == 0) {
+      s.swing_leg_only = true;
+      s.touchdown_s = value(fields[i], 5, 1.0, "the stance leg's touchdown window", "1] s");
+    } else {
+      s.before_touchdown_m = value(fields[i], 6, 0.1, "the sole height before touchdown", "0.1] m");
+      if (fields[i].size() == 6)
+        throw InputError("--compliance", 0, "',before' needs a height: ',before:METRES'");
+    }
   }
   return s;
 }
@@ -85,11 +97,11 @@ const JointCompliance& LegCompliance::before_step(const Simulation& sim, int swi
     const bool touching = sim.foot_contact(side).touching;
     if (touching && !touching_[index]) touchdown_[index] = sim.time();
     touching_[index] = touching;
-  }
-  for (Side side : {Side::kLeft, Side::kRight}) {
-    const int index = side == Side::kLeft ? 0 : 1;
     const bool landing = sim.time() - touchdown_[index] < settings_.touchdown_s;
-    if (!touching_[index] || (settings_.swing_leg_only && index != swing && !landing)) continue;
+    const bool about_to_land = !touching && index == swing && settings_.before_touchdown_m > 0.0 &&
+                               sim.sole_height(side) < settings_.before_touchdown_m;
+    if (!(touching || about_to_land) || (settings_.swing_leg_only && index != swing && !landing))
+      continue;
     const LegDofs& l = legs_[index];
     compliance_.inertia.segment(l.hip, l.hip_count).setConstant(settings_.hip);
     compliance_.inertia.segment(l.knee, l.knee_count).setConstant(settings_.knee);

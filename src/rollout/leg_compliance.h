@@ -25,20 +25,27 @@ struct LegComplianceSettings {
   // with swing_leg_only: the stance leg too, for this long after its foot touches down, s (the
   // heel strike's impact then meets a yielding leg, not a strut; 0: never)
   double touchdown_s = 0.0;
+  // the swing leg turns compliant already once its sole is this close to the floor, m (0: only
+  // from the step after it touches). Compliance follows the contact state of the step before, so
+  // otherwise the heel strike's first contact step meets a leg whose accelerations are all
+  // prescribed: the floor then stops the whole body at the heel (~1.2 kN, hip ~0.9 kN m within
+  // one step, docs/walking.md "The first contact step")
+  double before_touchdown_m = 0.0;
   bool enabled() const { return hip > 0.0 || knee > 0.0 || ankle > 0.0; }
 };
 
-// "HIP,KNEE,ANKLE[,T][,swing[:TD]]" (the command line's --compliance); throws InputError on
-// anything but finite inertias in [0, 1e4] kg m², 1 ms <= T <= 10 s and 0 <= TD <= 1 s
+// "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M]" (the command line's --compliance); throws
+// InputError on anything but finite inertias in [0, 1e4] kg m², 1 ms <= T <= 10 s,
+// 0 <= TD <= 1 s and 0 <= M <= 0.1 m
 LegComplianceSettings parse_leg_compliance(const std::string& text);
 
 class LegCompliance {
  public:
   LegCompliance(const Simulation& sim, const LegComplianceSettings& settings);
 
-  // This physics step's compliance: the legs whose feet touch the floor now (with
-  // swing_leg_only: the swing leg's, `swing` 0 left, 1 right, -1 none, and the stance leg's
-  // within touchdown_s of its touchdown).
+  // This physics step's compliance: the legs whose feet touch the floor now, or swing within
+  // before_touchdown_m of it (with swing_leg_only: the swing leg's, `swing` 0 left, 1 right, -1
+  // none, and the stance leg's within touchdown_s of its touchdown).
   const JointCompliance& before_step(const Simulation& sim, int swing);
   // τ̄ follows the torques the step applied (every internal DoF, prescribed or not, so a joint
   // turning compliant starts from its own torque)

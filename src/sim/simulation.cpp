@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <stdexcept>
 
 #include "character/mjcf.h"
@@ -190,6 +191,18 @@ FootContact Simulation::foot_contact(Side side) const {
     fc.normal_force += f[0];
   }
   return fc;
+}
+
+double Simulation::sole_height(Side side) const {
+  const int g = foot_geom(side);
+  const mjData* d = data_.get();
+  const double* size = model_->geom_size + 3 * g;
+  const double* r = d->geom_xmat + 9 * g;  // row-major: row 2 is the world z of each box axis
+  // the lowest of a box's corners lies |z-extent| of each half-axis below its centre
+  const double reach =
+      std::abs(r[6]) * size[0] + std::abs(r[7]) * size[1] + std::abs(r[8]) * size[2];
+  const double floor = floor_geom_ < 0 ? 0.0 : d->geom_xpos[3 * floor_geom_ + 2];
+  return d->geom_xpos[3 * g + 2] - reach - floor;
 }
 
 bool Simulation::non_foot_floor_contact(int* body) const {

@@ -97,6 +97,8 @@ class Simulation {
 
   // contact of a foot (Side::kLeft or kRight) with the floor, from the last contact solve
   FootContact foot_contact(Side side) const;
+  // height of a foot's lowest sole corner above the floor plane, m (negative: inside it)
+  double sole_height(Side side) const;
   // whether any character geom other than the feet touches the floor (a fall, fall_detector.h);
   // if so and `body` is given, it receives the first such skeleton body
   bool non_foot_floor_contact(int* body = nullptr) const;

@@ -141,6 +141,14 @@ add_test(NAME cli.trailing_leg_compliance_is_recorded
   COMMAND kinectwalker walk --compliance 0.5,0.5,0.5,swing:0.05 --seconds 1 --json)
 set_tests_properties(cli.trailing_leg_compliance_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
   "\"compliance_swing_leg_only\":true,\"compliance_touchdown_s\":0\\.05")
+add_test(NAME cli.compliance_before_touchdown_is_recorded
+  COMMAND kinectwalker walk --compliance 0.5,0.5,0.5,swing,before:0.01 --seconds 1 --json)
+set_tests_properties(cli.compliance_before_touchdown_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"compliance_before_touchdown_m\":0\.01,\"compliance_swing_leg_only\":true")
+add_test(NAME cli.compliance_before_without_height_is_an_error
+  COMMAND kinectwalker walk --compliance 0.5,0.5,0.5,before --seconds 1)
+set_tests_properties(cli.compliance_before_without_height_is_an_error PROPERTIES
+  PASS_REGULAR_EXPRESSION "',before' needs a height")
 add_test(NAME cli.shipped_trailing_leg_theta_carries_its_compliance
   COMMAND kinectwalker walk --theta ${PROJECT_SOURCE_DIR}/data/theta/robust_trailing_leg.json --seconds 1 --json)
 set_tests_properties(cli.shipped_trailing_leg_theta_carries_its_compliance PROPERTIES

@@ -39,9 +39,16 @@ TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
   EXPECT_EQ(u.torque_time_constant, 0.05);
   EXPECT_EQ(u.touchdown_s, 0.06);
   EXPECT_FALSE(LegComplianceSettings{}.enabled());
+  EXPECT_EQ(u.before_touchdown_m, 0.0);
+  const LegComplianceSettings v = parse_leg_compliance("0.5,0.5,0.5,0.05,swing,before:0.01");
+  EXPECT_TRUE(v.swing_leg_only);
+  EXPECT_EQ(v.before_touchdown_m, 0.01);
+  EXPECT_EQ(parse_leg_compliance("1,1,1,before:0.02,swing:0.1").touchdown_s, 0.1);
   for (const char* bad :
        {"", "1,2", "1,2,x", "-1,2,3", "1,2,3,0", "1,2,3,20", "1,2,3,4,5",
-        "1,2,3,swing:", "1,2,3,swing:x", "1,2,3,swing:2", "1,2,3,swingy", "1,2,3,swing:-0.1"})
+        "1,2,3,swing:", "1,2,3,swing:x", "1,2,3,swing:2", "1,2,3,swingy", "1,2,3,swing:-0.1",
+        "1,2,3,before", "1,2,3,before:", "1,2,3,before:0.5", "1,2,3,before:-0.01", "1,2,3,beforex",
+        "before:0.01,1,2,3", "1,2,3,swing,4"})
     EXPECT_THROW(parse_leg_compliance(bad), InputError) << bad;
 }
 
@@ -116,6 +123,37 @@ TEST(LegCompliance, TheStanceLegYieldsOnlyJustAfterItsTouchdown) {
   EXPECT_EQ(knees(0.3, standing), std::pair(2.0, 2.0));
   EXPECT_EQ(knees(0.34, standing), std::pair(2.0, 2.0));
   EXPECT_EQ(knees(0.36, standing), std::pair(0.0, 2.0));
+}
+
+// before_touchdown_m: the swing leg yields already a little above the floor, so the heel
+// strike's first contact step meets a compliant leg; higher up, or the stance leg, it does not
+TEST(LegCompliance, TheSwingLegYieldsJustBeforeItsTouchdown) {
+  Simulation sim(world().sk, world().model.get());
+  const double stand = standing_pelvis_height(world().sk);
+  LegComplianceSettings s;
+  s.knee = 2.0;
+  s.swing_leg_only = true;
+  s.before_touchdown_m = 0.01;
+  LegCompliance c(sim, s);
+  const BodyMap& map = sim.body_map();
+  const Eigen::VectorXd torques = Eigen::VectorXd::Zero(sim.model()->nv);
+  const auto knees = [&](double lift, int swing) {
+    sim.reset(Pose::rest(world().sk, Vec3(0, 0, stand + lift)));
+    mj_forward(sim.model(), sim.data());
+    const JointCompliance& j = c.before_step(sim, swing);
+    c.after_step(torques, sim.timestep());
+    return std::pair(j.inertia[map.dof_adr[kShinL]], j.inertia[map.dof_adr[kShinR]]);
+  };
+  knees(0.0, 1);  // the first step: no torque history, all prescribed
+  EXPECT_EQ(knees(0.005, 1), std::pair(0.0, 2.0));  // 5 mm up: the right leg, which swings
+  EXPECT_EQ(knees(0.005, 0), std::pair(2.0, 0.0));
+  EXPECT_EQ(knees(0.02, 1), std::pair(0.0, 0.0));  // 2 cm up: in the air
+  s.before_touchdown_m = 0.0;
+  LegCompliance off(sim, s);
+  off.after_step(torques, sim.timestep());
+  sim.reset(Pose::rest(world().sk, Vec3(0, 0, stand + 0.005)));
+  mj_forward(sim.model(), sim.data());
+  EXPECT_EQ(off.before_step(sim, 1).inertia.sum(), 0.0);
 }
 
 TEST(LegCompliance, TheSlowTorqueLowPassesTheAppliedOne) {

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "kinematics/center_of_mass.h"
+#include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
 #include "sim/hybrid_dynamics.h"
 #include "sim/joint_tracking.h"
@@ -148,6 +149,28 @@ TEST(Simulation, StandingFeetCarryTheBodyWeight) {
   EXPECT_NEAR(left.normal_force + right.normal_force, weight, 0.01 * weight);
   EXPECT_NEAR(left.normal_force, right.normal_force, 0.01 * weight);
   EXPECT_FALSE(sim.non_foot_floor_contact());
+}
+
+// the sole's lowest corner against the floor: the rest pose stands with flat soles on it, a
+// raised body lifts them by as much, and a foot tipped toe-down lowers its lowest corner
+TEST(Simulation, SoleHeightIsTheLowestCornerAboveTheFloor) {
+  SimWorld w;
+  Simulation sim = w.simulation();
+  Pose pose = w.standing();
+  sim.reset(pose);
+  mj_forward(sim.model(), sim.data());
+  const double flat = sim.sole_height(Side::kLeft);
+  EXPECT_NEAR(flat, lowest_foot_point(w.sk, forward_kinematics(w.sk, pose)), 1e-9);
+  EXPECT_NEAR(sim.sole_height(Side::kRight), flat, 1e-9);
+  pose.root_position.z() += 0.05;
+  sim.reset(pose);
+  mj_forward(sim.model(), sim.data());
+  EXPECT_NEAR(sim.sole_height(Side::kLeft), flat + 0.05, 1e-9);
+  pose.rotations[kFootL] = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY())) * pose.rotations[kFootL];
+  sim.reset(pose);
+  mj_forward(sim.model(), sim.data());
+  EXPECT_LT(sim.sole_height(Side::kLeft), flat + 0.05 - 1e-3);
+  EXPECT_NEAR(sim.sole_height(Side::kRight), flat + 0.05, 1e-9);
 }
 
 TEST(Simulation, ReportsANonFootBodyOnTheFloor) {
