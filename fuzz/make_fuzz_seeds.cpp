@@ -10,6 +10,7 @@
 
 #include "fuzz/fuzz_harness.h"
 #include "input/recording.h"
+#include "net/pose_message.h"
 #include "optimize/grid_optimizer.h"
 
 namespace {
@@ -37,21 +38,18 @@ void write(const fs::path& dir, const std::string& name, const std::string& text
   std::ofstream(dir / name, std::ios::binary) << text;
 }
 
+// every field of the Kinect pose message: tracking states, orientations, both hands
 nlohmann::json kinect_pose(double t) {
-  nlohmann::json joints = nlohmann::json::array(), tracking = nlohmann::json::array(),
-                 orientations = nlohmann::json::array();
+  kw::PersonFrame f;
+  f.time_s = t;
+  f.has_orientations = true;
+  f.hand_left = kw::HandState::kOpen;
+  f.hand_right = kw::HandState::kLasso;
   for (int j = 0; j < kw::kJointCount; ++j) {
-    joints.push_back({0.01 * j, 1.0 + 0.02 * j, 2.0 - 0.03 * j});
-    tracking.push_back(j % 3);
-    orientations.push_back({1.0, 0.0, 0.0, 0.0});
+    f.positions[j] = kw::Vec3(0.01 * j, 1.0 + 0.02 * j, 2.0 - 0.03 * j);
+    f.tracking[j] = static_cast<kw::TrackingState>(j % 3);
   }
-  return {{"type", "pose"},
-          {"version", 1},
-          {"time", t},
-          {"joints", joints},
-          {"tracking", tracking},
-          {"orientations", orientations},
-          {"hands", {{"left", "open"}, {"right", "lasso"}}}};
+  return kw::pose_message_json(f);
 }
 
 }  // namespace
@@ -80,7 +78,10 @@ int main(int argc, char** argv) {
   minimal.erase("hands");
   minimal.erase("tracking");
   write(m, "kinect_minimal.json", minimal.dump());
-  write(m, "no_body.json", R"({"type":"pose","version":1,"time":2,"body":false})");
+  kw::PersonFrame no_body;
+  no_body.time_s = 2.0;
+  no_body.body_present = false;
+  write(m, "no_body.json", kw::write_pose_message(no_body));
   nlohmann::json landmarks = nlohmann::json::array();
   for (int i = 0; i < 33; ++i) landmarks.push_back({0.01 * i, -0.02 * i, 0.005 * i, 0.9});
   write(m, "blazepose.json",

@@ -34,6 +34,7 @@
 #include "live/soak_mix.h"
 #include "live/viewer_stream.h"
 #include "motion/retarget.h"
+#include "net/pose_message.h"
 #include "net/raw_ws_client.h"
 #include "net/web_server.h"
 #include "performer/performance_script.h"
@@ -55,22 +56,9 @@ struct SoakArgs {
   long growth_tolerance_kb = 4096;
 };
 
-// the pose message of a frame (docs/protocol.md); a frame without a body as "body": false
+// the pose message of a frame (docs/protocol.md): its joints and tracking states
 std::string pose_message(const PersonFrame& f) {
-  nlohmann::json m = {{"type", "pose"}, {"version", 1}, {"time", f.time_s}};
-  if (!f.body_present) {
-    m["body"] = false;
-    return m.dump();
-  }
-  nlohmann::json joints = nlohmann::json::array(), tracking = nlohmann::json::array();
-  for (int j = 0; j < kJointCount; ++j) {
-    const Vec3& p = f.positions[j];
-    joints.push_back({p.x(), p.y(), p.z()});
-    tracking.push_back(static_cast<int>(f.tracking[j]));
-  }
-  m["joints"] = std::move(joints);
-  m["tracking"] = std::move(tracking);
-  return m.dump();
+  return write_pose_message(f, {.orientations = false, .hands = false});
 }
 
 // The performances of the mix: every readable file found, then the synthetic routines.

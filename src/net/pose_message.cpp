@@ -150,6 +150,56 @@ PersonFrame pose_from_json(const json& message) {
   return frame;
 }
 
+namespace {
+
+// the protocol's name of a hand state (hand_from's inverse)
+const char* hand_name(HandState state) {
+  switch (state) {
+    case HandState::kNotTracked:
+      return "not_tracked";
+    case HandState::kOpen:
+      return "open";
+    case HandState::kClosed:
+      return "closed";
+    case HandState::kLasso:
+      return "lasso";
+    default:
+      return "unknown";
+  }
+}
+
+}  // namespace
+
+json pose_message_json(const PersonFrame& frame, const PoseMessageParts& parts) {
+  json m = {{"type", "pose"}, {"version", 1}, {"time", frame.time_s}};
+  if (!frame.body_present) {
+    m["body"] = false;
+    return m;
+  }
+  json joints = json::array(), tracking = json::array(), orientations = json::array();
+  for (int j = 0; j < kJointCount; ++j) {
+    const Vec3& p = frame.positions[j];
+    joints.push_back({p.x(), p.y(), p.z()});
+    tracking.push_back(static_cast<int>(frame.tracking[j]));
+    const Quat& q = frame.orientations[j];
+    orientations.push_back({q.w(), q.x(), q.y(), q.z()});
+  }
+  m["joints"] = std::move(joints);
+  if (parts.tracking) m["tracking"] = std::move(tracking);
+  if (parts.orientations && frame.has_orientations) m["orientations"] = std::move(orientations);
+  if (parts.hands) {
+    json hands = json::object();
+    if (frame.hand_left != HandState::kUnknown) hands["left"] = hand_name(frame.hand_left);
+    if (frame.hand_right != HandState::kUnknown) hands["right"] = hand_name(frame.hand_right);
+    if (!hands.empty()) m["hands"] = std::move(hands);
+  }
+  return m;
+}
+
+std::string write_pose_message(const PersonFrame& frame, const PoseMessageParts& parts) {
+  return pose_message_json(frame, parts).dump();
+}
+
 PersonFrame parse_pose_message(std::string_view text) {
   const ClientMessage message = parse_client_message(text);
   if (message.kind != ClientMessage::Kind::kPose) fail("type: expected pose");

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 #include <string_view>
 
 #include "input/person_frame.h"
@@ -26,5 +27,19 @@ PersonFrame parse_pose_message(std::string_view text);
 
 // The same from an already parsed message object whose "type" is "pose".
 PersonFrame pose_from_json(const nlohmann::json& message);
+
+// What of a frame write_pose_message puts in the message besides the time and the joints.
+struct PoseMessageParts {
+  bool tracking = true;      // the 25 tracking states (left out, the reader takes all as tracked)
+  bool orientations = true;  // the joint orientations, where the frame has them
+  bool hands = true;         // the hand states the frame knows (not "unknown")
+};
+
+// The "kinect" pose message of `frame` as a bridge would send it, the inverse of pose_from_json
+// (a frame without a body as "body": false, no joints); non-finite numbers become null (and the
+// reader refuses them).
+nlohmann::json pose_message_json(const PersonFrame& frame, const PoseMessageParts& parts = {});
+// the same as text
+std::string write_pose_message(const PersonFrame& frame, const PoseMessageParts& parts = {});
 
 }  // namespace kw

@@ -17,6 +17,7 @@
 #include "live/play_session.h"
 #include "live/viewer_stream.h"
 #include "motion/retarget.h"
+#include "net/pose_message.h"
 #include "net/raw_ws_client.h"
 #include "net/web_server.h"
 #include "performer/performance_script.h"
@@ -40,10 +41,10 @@ World& world() {
   return w;
 }
 
-std::string pose_message(const PersonFrame& f, double t) {
-  nlohmann::json joints = nlohmann::json::array();
-  for (const Vec3& p : f.positions) joints.push_back({p.x(), p.y(), p.z()});
-  return nlohmann::json{{"type", "pose"}, {"version", 1}, {"time", t}, {"joints", joints}}.dump();
+// the frame's joints alone, at time t (the reader takes every joint as tracked)
+std::string pose_message(PersonFrame f, double t) {
+  f.time_s = t;
+  return write_pose_message(f, {.tracking = false, .orientations = false, .hands = false});
 }
 
 // The live loop as ./kw play runs it, paced at 30 Hz for `ticks` frames; records how it kept

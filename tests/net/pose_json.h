@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "input/person_frame.h"
+#include "net/pose_message.h"
 
 namespace kw::test {
 
@@ -12,17 +13,17 @@ inline Vec3 test_joint_position(int j) {
   return {0.01 * j, 1.0 + 0.02 * j, 2.0 - 0.03 * j};
 }
 
-// a valid Kinect-format pose message: test_joint_position joints, all tracked but joint 3 inferred
+// a valid Kinect-format pose message: test_joint_position joints, all tracked but joint 3
+// inferred, the left hand closed
 inline nlohmann::json kinect_pose_json(double time_s = 1.5) {
-  nlohmann::json joints = nlohmann::json::array();
-  nlohmann::json tracking = nlohmann::json::array();
+  PersonFrame f;
+  f.time_s = time_s;
   for (int j = 0; j < kJointCount; ++j) {
-    const Vec3 p = test_joint_position(j);
-    joints.push_back({p.x(), p.y(), p.z()});
-    tracking.push_back(j == 3 ? 1 : 2);
+    f.positions[j] = test_joint_position(j);
+    f.tracking[j] = j == 3 ? TrackingState::kInferred : TrackingState::kTracked;
   }
-  return {{"type", "pose"},   {"version", 1},         {"time", time_s},
-          {"joints", joints}, {"tracking", tracking}, {"hands", {{"left", "closed"}}}};
+  f.hand_left = HandState::kClosed;
+  return pose_message_json(f);
 }
 
 // a valid BlazePose-format message: landmark i at (0.01 i, -0.02 i, 0.005 i), visibility 0.9

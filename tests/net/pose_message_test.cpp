@@ -165,5 +165,51 @@ TEST(PoseMessage, ParseErrorsSayWhere) {
   EXPECT_NE(error.find("column"), std::string::npos) << error;
 }
 
+// the writer is the reader's inverse: every field of a frame survives the round trip
+TEST(PoseMessageWriter, RoundTripsEveryField) {
+  PersonFrame f;
+  f.time_s = 12.25;
+  f.has_orientations = true;
+  f.hand_left = HandState::kLasso;
+  f.hand_right = HandState::kNotTracked;
+  for (int j = 0; j < kJointCount; ++j) {
+    f.positions[j] = test::test_joint_position(j);
+    f.tracking[j] = static_cast<TrackingState>(j % 3);
+    f.orientations[j] = Quat(Eigen::AngleAxisd(0.1 * j, Vec3(0, 1, 0)));
+  }
+  const PersonFrame g = parse_pose_message(write_pose_message(f));
+  EXPECT_DOUBLE_EQ(g.time_s, 12.25);
+  EXPECT_TRUE(g.has_orientations);
+  EXPECT_EQ(g.hand_left, HandState::kLasso);
+  EXPECT_EQ(g.hand_right, HandState::kNotTracked);
+  for (int j = 0; j < kJointCount; ++j) {
+    EXPECT_TRUE(g.positions[j].isApprox(f.positions[j])) << j;
+    EXPECT_EQ(g.tracking[j], f.tracking[j]) << j;
+    EXPECT_TRUE(g.orientations[j].isApprox(f.orientations[j])) << j;
+  }
+}
+
+// parts left out are absent from the message (the reader's defaults apply); no body: no joints
+TEST(PoseMessageWriter, LeavesOutWhatItIsToldToAndBodylessFrames) {
+  PersonFrame f;
+  f.time_s = 1.0;
+  f.has_orientations = true;
+  f.hand_left = HandState::kClosed;
+  const json joints_only =
+      pose_message_json(f, {.tracking = false, .orientations = false, .hands = false});
+  EXPECT_FALSE(joints_only.contains("tracking"));
+  EXPECT_FALSE(joints_only.contains("orientations"));
+  EXPECT_FALSE(joints_only.contains("hands"));
+  EXPECT_EQ(parse_pose_message(joints_only.dump()).tracking[0], TrackingState::kTracked);
+  f.hand_left = HandState::kUnknown;
+  f.has_orientations = false;
+  const json unknown = pose_message_json(f);
+  EXPECT_FALSE(unknown.contains("hands"));
+  EXPECT_FALSE(unknown.contains("orientations"));
+  f.body_present = false;
+  EXPECT_EQ(write_pose_message(f), R"({"body":false,"time":1.0,"type":"pose","version":1})");
+  EXPECT_FALSE(parse_pose_message(write_pose_message(f)).body_present);
+}
+
 }  // namespace
 }  // namespace kw
