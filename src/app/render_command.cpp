@@ -131,7 +131,7 @@ void render_game(const RenderArgs& a) {
     int near = 0;
     for (int i = 0; i < game.pool().size(); ++i)
       if (game.pool().in_play(i) &&
-          (game.pool().position(sim.data(), i) - sim.root_position()).norm() < 2.5)
+          (game.pool().position(sim, i) - sim.root_position()).norm() < 2.5)
         ++near;
     if (near >= best_count) {
       best_count = near;

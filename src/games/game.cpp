@@ -8,16 +8,6 @@
 #include "kinematics/heading.h"
 
 namespace kw {
-namespace {
-
-Mat3 body_rotation(const mjData* d, int body) {
-  const double* r = d->xmat + 9 * body;
-  Mat3 m;
-  m << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
-  return m;
-}
-
-}  // namespace
 
 Game::Game(const GameModel& game, const mjModel* m, GameOptions options)
     : game_(game),
@@ -61,9 +51,9 @@ void Game::fire(Side hand) {
     if (game_.held[h].side == hand) triggers_[h].fire();
 }
 
-void Game::launch_towards(mjData* d, int slot, const Vec3& target, const Vec3& target_velocity,
-                          double speed, double flight_s, const Vec3& from_direction,
-                          double height) {
+void Game::launch_towards(Simulation& sim, int slot, const Vec3& target,
+                          const Vec3& target_velocity, double speed, double flight_s,
+                          const Vec3& from_direction, double height) {
   // the ballistic path that is at the target's future place after flight_s: the vertical speed
   // follows from the drop and the time, the horizontal from the speed
   const double g = 9.81;
@@ -82,13 +72,13 @@ void Game::launch_towards(mjData* d, int slot, const Vec3& target, const Vec3& t
     q = Quat(Eigen::AngleAxisd(uniform(-kPi, kPi), kUp));
     spin = Vec3(uniform(-3, 3), uniform(-3, 3), uniform(-3, 3));
   }
-  pool_.launch(d, slot, start, q, velocity, spin);
+  pool_.launch(sim, slot, start, q, velocity, spin);
   flights_[slot] = Flight{};
   flights_[slot].thrown_s = clock_s_;
   ++score_.spawned;
 }
 
-void Game::throw_next(const Simulation& sim, mjData* d, const Vec3& walk_velocity) {
+void Game::throw_next(Simulation& sim, const Vec3& walk_velocity) {
   const std::vector<int> free = pool_.parked(thrown_kind_);
   if (free.empty()) return;
   const int slot = free[std::min<size_t>(free.size() - 1, uniform(0, free.size()))];
@@ -99,8 +89,7 @@ void Game::throw_next(const Simulation& sim, mjData* d, const Vec3& walk_velocit
   const Vec3 dir(std::cos(yaw), std::sin(yaw), 0.0);
   const Vec3 across(-dir.y(), dir.x(), 0.0);
   const int chest_geom = sim.body_map().geom[kChest];
-  const Vec3 chest(d->geom_xpos[3 * chest_geom], d->geom_xpos[3 * chest_geom + 1],
-                   d->geom_xpos[3 * chest_geom + 2]);
+  const Vec3 chest = sim.geom_position(chest_geom);
   const Vec3 aim = chest + uniform(-1, 1) * options_.aim_lateral_m * across +
                    uniform(-options_.aim_low_m, options_.aim_high_m) * kUp;
   const double speed = stone ? uniform(options_.stone_speed_min, options_.stone_speed_max)
@@ -108,20 +97,19 @@ void Game::throw_next(const Simulation& sim, mjData* d, const Vec3& walk_velocit
   const double flight = stone ? uniform(options_.stone_flight_min_s, options_.stone_flight_max_s)
                               : uniform(options_.box_flight_min_s, options_.box_flight_max_s);
   const double height = uniform(options_.throw_height_min_m, options_.throw_height_max_m);
-  launch_towards(d, slot, aim, walk_velocity, speed, flight, dir, height);
+  launch_towards(sim, slot, aim, walk_velocity, speed, flight, dir, height);
 }
 
 bool Game::throw_at(Simulation& sim, const Vec3& aim, double speed, double flight_s,
                     const Vec3& from_direction) {
   const std::vector<int> free = pool_.parked(thrown_kind_);
   if (free.empty()) return false;
-  launch_towards(sim.data(), free.front(), aim, Vec3::Zero(), speed, flight_s, from_direction,
+  launch_towards(sim, free.front(), aim, Vec3::Zero(), speed, flight_s, from_direction,
                  aim.z() + 0.2);
   return true;
 }
 
 bool Game::shoot(Simulation& sim, Side hand) {
-  mjData* d = sim.data();
   for (size_t h = 0; h < game_.held.size(); ++h) {
     const HeldObject& held = game_.held[h];
     if (held.kind != ObjectKind::kGun || held.side != hand) continue;
@@ -134,16 +122,17 @@ bool Game::shoot(Simulation& sim, Side hand) {
             (slot < 0 || flights_[i].thrown_s < flights_[slot].thrown_s))
           slot = i;
       if (slot < 0) return false;  // a pool without bullets
-      pool_.park(d, slot);
+      pool_.park(sim, slot);
     }
     // the gun's frame is the forearm's: the barrel points along its −z
     const int body = held_body_[h];
-    const Mat3 r = body_rotation(d, body);
-    const Vec3 origin(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+    const Mat3 r = sim.model_body_rotation(body);
+    const Vec3 origin = sim.model_body_position(body);
     const Vec3 dir = -r.col(2);
     const Vec3 muzzle = origin + r * held.muzzle;
     const double clearance = pool_.slot(slot).size.x() + 0.01;
-    pool_.launch(d, slot, muzzle + clearance * dir, Quat::Identity(), options_.bullet_speed * dir);
+    pool_.launch(sim, slot, muzzle + clearance * dir, Quat::Identity(),
+                 options_.bullet_speed * dir);
     flights_[slot] = Flight{};
     flights_[slot].thrown_s = clock_s_;
     ++score_.shots;
@@ -153,7 +142,6 @@ bool Game::shoot(Simulation& sim, Side hand) {
 }
 
 void Game::observe(const Simulation& sim) {
-  const mjData* d = sim.data();
   const auto touch = [&](int geom, int other) {
     const int slot = pool_.slot_of_geom(geom);
     if (slot < 0 || !pool_.in_play(slot)) return;
@@ -178,9 +166,10 @@ void Game::observe(const Simulation& sim) {
       }
     }
   };
-  for (int c = 0; c < d->ncon; ++c) {
-    touch(d->contact[c].geom1, d->contact[c].geom2);
-    touch(d->contact[c].geom2, d->contact[c].geom1);
+  for (int c = 0; c < sim.contact_count(); ++c) {
+    const GeomContact contact = sim.contact(c);
+    touch(contact.geom1, contact.geom2);
+    touch(contact.geom2, contact.geom1);
   }
 }
 
@@ -198,7 +187,7 @@ void Game::resolve(int slot) {
   }
 }
 
-void Game::recycle(mjData* d, const Simulation& sim) {
+void Game::recycle(Simulation& sim) {
   const Vec3 pelvis = sim.root_position();
   for (int i = 0; i < pool_.size(); ++i) {
     if (!pool_.in_play(i)) continue;
@@ -207,11 +196,11 @@ void Game::recycle(mjData* d, const Simulation& sim) {
     const bool bullet = pool_.slot(i).kind == ObjectKind::kBullet;
     const bool done = age > (bullet ? options_.bullet_lifetime_s : options_.object_lifetime_s) ||
                       (f.on_floor && clock_s_ - f.floor_s >= options_.floor_rest_s) ||
-                      !(pool_.position(d, i) - pelvis).allFinite() ||
-                      (pool_.position(d, i) - pelvis).norm() > 40.0;
+                      !(pool_.position(sim, i) - pelvis).allFinite() ||
+                      (pool_.position(sim, i) - pelvis).norm() > 40.0;
     if (!done) continue;
     resolve(i);
-    pool_.park(d, i);
+    pool_.park(sim, i);
   }
 }
 
@@ -223,7 +212,6 @@ void Game::tick(PlaySession& session, const PersonFrame* input,
     observed_ = &walker;
   }
   Simulation& sim = walker.simulation();
-  mjData* d = sim.data();
   const double dt = 1.0 / kPoseRateHz;
   // a reset from outside (the viewer's) parked every object
   if (sim.time() < last_sim_time_) {
@@ -231,7 +219,7 @@ void Game::tick(PlaySession& session, const PersonFrame* input,
       if (pool_.in_play(i)) resolve(i);
     pool_.mark_all_parked();
   }
-  pool_.hold_parked(d);
+  pool_.hold_parked(sim);
 
   // shots: one per closing of a hand holding a gun
   for (size_t h = 0; h < triggers_.size(); ++h)
@@ -240,7 +228,7 @@ void Game::tick(PlaySession& session, const PersonFrame* input,
   // throws on their schedule, a few in the air at most
   if (clock_s_ >= next_throw_s_ - 1e-9 &&
       pool_.count_in_play(thrown_kind_) < options_.max_in_play) {
-    throw_next(sim, d, sim.root_linear_velocity());
+    throw_next(sim, sim.root_linear_velocity());
     next_throw_s_ =
         clock_s_ + uniform(options_.throw_interval_min_s, options_.throw_interval_max_s);
   }
@@ -257,7 +245,7 @@ void Game::tick(PlaySession& session, const PersonFrame* input,
     pool_.mark_all_parked();
     since_fall_s_ = 0.0;
   }
-  recycle(d, sim);
+  recycle(sim);
   last_sim_time_ = sim.time();
   score_.seconds = clock_s_;
   score_.survival_s = std::max(score_.survival_s, since_fall_s_);
@@ -265,16 +253,12 @@ void Game::tick(PlaySession& session, const PersonFrame* input,
 
 void Game::objects(const Simulation& sim, std::vector<GameObjectState>& out) const {
   const mjModel* m = sim.model();
-  const mjData* d = sim.data();
   out.clear();
   const auto add = [&](ObjectKind kind, int geom) {
     GameObjectState s;
     s.kind = kind;
-    const double* p = d->geom_xpos + 3 * geom;
-    s.position = Vec3(p[0], p[1], p[2]);
-    double q[4];
-    mju_mat2Quat(q, d->geom_xmat + 9 * geom);
-    s.orientation = Quat(q[0], q[1], q[2], q[3]);
+    s.position = sim.geom_position(geom);
+    s.orientation = sim.geom_orientation(geom);
     const double* size = m->geom_size + 3 * geom;
     s.size = Vec3(size[0], size[1], size[2]);
     out.push_back(s);

@@ -130,11 +130,11 @@ class Game {
   enum class GeomRole { kNone, kFloor, kCharacter, kHeld };
 
   double uniform(double lo, double hi);
-  void throw_next(const Simulation& sim, mjData* d, const Vec3& walk_velocity);
-  void launch_towards(mjData* d, int slot, const Vec3& target, const Vec3& target_velocity,
+  void throw_next(Simulation& sim, const Vec3& walk_velocity);
+  void launch_towards(Simulation& sim, int slot, const Vec3& target, const Vec3& target_velocity,
                       double speed, double flight_s, const Vec3& from_direction, double height);
   void resolve(int slot);
-  void recycle(mjData* d, const Simulation& sim);
+  void recycle(Simulation& sim);
 
   const GameModel& game_;
   GameOptions options_;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "games/game_model.h"
+#include "sim/simulation.h"
 
 namespace kw {
 
@@ -30,19 +31,21 @@ class ObjectPool {
 
   // puts slot i in play at `position` (m) and `orientation`, moving at `velocity` (m/s, world)
   // and spinning at `spin` (rad/s, in the object's own frame, MuJoCo's free-joint convention)
-  void launch(mjData* d, int i, const Vec3& position, const Quat& orientation, const Vec3& velocity,
-              const Vec3& spin = Vec3::Zero());
+  void launch(Simulation& sim, int i, const Vec3& position, const Quat& orientation,
+              const Vec3& velocity, const Vec3& spin = Vec3::Zero());
   // slot i back to its parking spot, at rest, out of play
-  void park(mjData* d, int i);
+  void park(Simulation& sim, int i);
   // every slot out of play; their state as Simulation::reset left it (at the parking spots)
   void mark_all_parked();
   // every parked slot back to its spot at rest (call once a frame)
-  void hold_parked(mjData* d) const;
+  void hold_parked(Simulation& sim) const;
 
   // an object's state from qpos / qvel (never stale)
-  Vec3 position(const mjData* d, int i) const;
-  Quat orientation(const mjData* d, int i) const;
-  Vec3 velocity(const mjData* d, int i) const;
+  Vec3 position(const Simulation& sim, int i) const { return sim.free_body_position(body_[i]); }
+  Quat orientation(const Simulation& sim, int i) const {
+    return sim.free_body_orientation(body_[i]);
+  }
+  Vec3 velocity(const Simulation& sim, int i) const { return sim.free_body_velocity(body_[i]); }
 
   int body(int i) const { return body_[i]; }
   int geom(int i) const { return geom_[i]; }
@@ -52,12 +55,9 @@ class ObjectPool {
   }
 
  private:
-  void place(mjData* d, int i, const Vec3& position, const Quat& orientation, const Vec3& velocity,
-             const Vec3& spin) const;
-
   std::vector<PoolSlot> slots_;
   std::vector<bool> in_play_;
-  std::vector<int> body_, geom_, qpos_adr_, dof_adr_;
+  std::vector<int> body_, geom_;
   std::vector<int> slot_of_geom_;
 };
 

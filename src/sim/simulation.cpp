@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "character/mjcf.h"
 
@@ -169,6 +171,71 @@ Quat Simulation::body_orientation(int body) const {
 
 Vec3 Simulation::center_of_mass() const {
   return vec3(data_->subtree_com + 3 * map_.body[0]);
+}
+
+int Simulation::free_joint_of(int body) const {
+  const mjModel* m = model_;
+  if (body <= 0 || body >= m->nbody)
+    throw std::invalid_argument("Simulation: no body " + std::to_string(body));
+  if (m->body_rootid[body] == m->body_rootid[map_.body[0]])
+    throw std::invalid_argument("Simulation: body " + std::to_string(body) +
+                                " is the character's; it moves by its joint torques only");
+  const int joint = m->body_jntadr[body];
+  if (m->body_jntnum[body] != 1 || m->jnt_type[joint] != mjJNT_FREE)
+    throw std::invalid_argument("Simulation: body " + std::to_string(body) +
+                                " has no free joint of its own");
+  return joint;
+}
+
+void Simulation::place_free_body(int body, const Vec3& position, const Quat& orientation,
+                                 const Vec3& velocity, const Vec3& spin) {
+  const int joint = free_joint_of(body);
+  // free joint: qpos position, quaternion (w, x, y, z); qvel linear (world), angular (body)
+  double* x = data_->qpos + model_->jnt_qposadr[joint];
+  double* u = data_->qvel + model_->jnt_dofadr[joint];
+  const Quat q = orientation.normalized();
+  const double values[7] = {position.x(), position.y(), position.z(), q.w(), q.x(), q.y(), q.z()};
+  std::copy(values, values + 7, x);
+  for (int k = 0; k < 3; ++k) {
+    u[k] = velocity[k];
+    u[3 + k] = spin[k];
+  }
+}
+
+Vec3 Simulation::free_body_position(int body) const {
+  return vec3(data_->qpos + model_->jnt_qposadr[free_joint_of(body)]);
+}
+
+Quat Simulation::free_body_orientation(int body) const {
+  const double* x = data_->qpos + model_->jnt_qposadr[free_joint_of(body)] + 3;
+  return Quat(x[0], x[1], x[2], x[3]);
+}
+
+Vec3 Simulation::free_body_velocity(int body) const {
+  return vec3(data_->qvel + model_->jnt_dofadr[free_joint_of(body)]);
+}
+
+Vec3 Simulation::model_body_position(int body) const {
+  return vec3(data_->xpos + 3 * body);
+}
+
+Mat3 Simulation::model_body_rotation(int body) const {
+  // xmat is row-major
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * body);
+}
+
+Vec3 Simulation::geom_position(int geom) const {
+  return vec3(data_->geom_xpos + 3 * geom);
+}
+
+Quat Simulation::geom_orientation(int geom) const {
+  double q[4];
+  mju_mat2Quat(q, data_->geom_xmat + 9 * geom);
+  return Quat(q[0], q[1], q[2], q[3]);
+}
+
+void Simulation::inject_nan_velocities() {
+  std::fill(data_->qvel, data_->qvel + model_->nv, std::numeric_limits<double>::quiet_NaN());
 }
 
 FootContact Simulation::foot_contact(Side side) const {

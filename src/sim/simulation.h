@@ -37,6 +37,12 @@ struct SimState {
   std::array<mjWarningStat, mjNWARNING> warnings{};  // MuJoCo's warning counts since reset
 };
 
+// One contact of the last contact solve: the two MuJoCo geoms that touch.
+struct GeomContact {
+  int geom1 = -1;
+  int geom2 = -1;
+};
+
 // A foot's contact with the floor.
 struct FootContact {
   bool touching = false;      // at least one contact between the foot's geom and the floor
@@ -71,7 +77,8 @@ class Simulation {
 
   const Skeleton& skeleton() const { return *skeleton_; }
   const mjModel* model() const { return model_; }
-  // MuJoCo's state and results; steppers (hybrid_dynamics.h) write it, everything else reads
+  // MuJoCo's state and results; steppers (hybrid_dynamics.h) write it, everything else reads it
+  // or uses the named calls below
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
   const BodyMap& body_map() const { return map_; }
@@ -101,6 +108,35 @@ class Simulation {
   // if so and `body` is given, it receives the first such skeleton body
   bool non_foot_floor_contact(int* body = nullptr) const;
 
+  // The bodies that are not the character's: each its own kinematic tree on a free joint (a game's
+  // stones, boxes and bullets, game_model.h). MuJoCo body ids. The character itself only moves by
+  // its joint torques, so these throw std::invalid_argument for one of its bodies or a body
+  // without its own free joint.
+  // Puts free body `body` at `position` (m) with `orientation`, moving at `velocity` (m/s, world)
+  // and spinning at `spin` (rad/s, the body's own frame: MuJoCo's free-joint convention). Only
+  // qpos and qvel change: the derived quantities follow at the next step.
+  void place_free_body(int body, const Vec3& position, const Quat& orientation,
+                       const Vec3& velocity, const Vec3& spin = Vec3::Zero());
+  // a free body's position (m), orientation and linear velocity (m/s, world), from qpos / qvel
+  Vec3 free_body_position(int body) const;
+  Quat free_body_orientation(int body) const;
+  Vec3 free_body_velocity(int body) const;
+
+  // Any MuJoCo body's or geom's world frame (xpos/xmat, geom_xpos/geom_xmat; see the timing note
+  // above), by MuJoCo id (body_position takes a skeleton body).
+  Vec3 model_body_position(int body) const;
+  Mat3 model_body_rotation(int body) const;
+  Vec3 geom_position(int geom) const;
+  Quat geom_orientation(int geom) const;
+
+  // the contacts of the last contact solve: how many, and the geoms of contact i < contact_count()
+  int contact_count() const { return data_->ncon; }
+  GeomContact contact(int i) const { return {data_->contact[i].geom1, data_->contact[i].geom2}; }
+
+  // Fault injection (./kw soak): every velocity NaN, as a simulation that blew up; the fall
+  // check must catch it (fall_detector.h).
+  void inject_nan_velocities();
+
   // MuJoCo ids: the floor geom (-1 if the model has none) and a foot's geom
   int floor_geom() const { return floor_geom_; }
   int foot_geom(Side side) const { return map_.geom[foot_body(side)]; }
@@ -119,6 +155,9 @@ class Simulation {
   int foot_body_[2] = {-1, -1};  // skeleton bodies foot_l, foot_r
   std::vector<int> geom_body_;   // per MuJoCo geom: its skeleton body, -1 if not the character's
   std::vector<int> internal_dofs_;
+
+  // the free joint of a body that is not the character's (place_free_body); throws otherwise
+  int free_joint_of(int body) const;
 };
 
 // Plain forward step with joint torques `tau` (nv entries, N m for hinges and ball joints' three

@@ -53,11 +53,7 @@ GameOptions no_throws() {
 
 Vec3 body_point(const Simulation& sim, const char* body, const Vec3& local) {
   const int b = mj_name2id(sim.model(), mjOBJ_BODY, body);
-  const double* r = sim.data()->xmat + 9 * b;
-  Mat3 R;
-  R << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
-  return Vec3(sim.data()->xpos[3 * b], sim.data()->xpos[3 * b + 1], sim.data()->xpos[3 * b + 2]) +
-         R * local;
+  return sim.model_body_position(b) + sim.model_body_rotation(b) * local;
 }
 
 // a stone of radius 12 cm thrown from the character's left across the middle of its left stick,
@@ -87,9 +83,9 @@ StoneAtHipResult throw_stone_at_hip(double stick_length) {
   aim.y() = 0.5 * (middle.y() + pelvis.y());
   EXPECT_TRUE(p.game->throw_at(p.sim(), aim, 6.0, flight, kLeft));
   StoneAtHipResult r;
-  r.lateral_speed_before = -p.game->pool().velocity(sim.data(), 0).y();
+  r.lateral_speed_before = -p.game->pool().velocity(sim, 0).y();
   for (int k = 0; k < 8; ++k) p.tick();
-  r.lateral_speed_after = -p.game->pool().velocity(sim.data(), 0).y();
+  r.lateral_speed_after = -p.game->pool().velocity(sim, 0).y();
   for (int k = 0; k < 150 && p.game->pool().in_play(0); ++k) p.tick();
   EXPECT_FALSE(p.game->pool().in_play(0));
   r.score = p.game->score();
@@ -124,19 +120,17 @@ double chest_throw_displacement(bool throw_stone, double* impulse = nullptr) {
   const double flight = 0.2;
   const Vec3 v = horizontal(sim.root_linear_velocity());
   const int chest = sim.body_map().geom[kChest];
-  const Vec3 aim = Vec3(sim.data()->geom_xpos[3 * chest], sim.data()->geom_xpos[3 * chest + 1],
-                        sim.data()->geom_xpos[3 * chest + 2]) +
-                   flight * v;
+  const Vec3 aim = sim.geom_position(chest) + flight * v;
   const double x0 = sim.center_of_mass().x();
   Vec3 v_before = Vec3::Zero();
   if (throw_stone) {
     EXPECT_TRUE(p.game->throw_at(p.sim(), aim, 8.0, flight, kForward));
-    v_before = p.game->pool().velocity(sim.data(), 0);
+    v_before = p.game->pool().velocity(sim, 0);
   }
   for (int k = 0; k < 6; ++k) p.tick();  // 0.2 s of flight, then 0.1 s of contact
   if (impulse && throw_stone) {
     // the stone's momentum lost along −x (gravity acts along z only)
-    const Vec3 v_after = p.game->pool().velocity(sim.data(), 0);
+    const Vec3 v_after = p.game->pool().velocity(sim, 0);
     *impulse = 4.0 * (v_after.x() - v_before.x());
   }
   return sim.center_of_mass().x() - x0;
@@ -179,12 +173,12 @@ Vec3 box_velocity_change(bool shoot, Vec3* direction) {
   for (int i = 0; i < p.game->pool().size(); ++i)
     if (p.game->pool().slot(i).kind == ObjectKind::kBox) box = i;
   const_cast<ObjectPool&>(p.game->pool())
-      .launch(sim.data(), box, muzzle + 1.0 * dir, Quat::Identity(), Vec3::Zero());
-  const Vec3 v0 = p.game->pool().velocity(sim.data(), box);
+      .launch(sim, box, muzzle + 1.0 * dir, Quat::Identity(), Vec3::Zero());
+  const Vec3 v0 = p.game->pool().velocity(sim, box);
   if (shoot) EXPECT_TRUE(p.game->shoot(sim, Side::kRight));
   for (int k = 105; k < 108; ++k) p.tick(&frames[k]);  // 0.1 s: the bullet needs 0.05 s
   EXPECT_EQ(p.game->score().shots, shoot ? 1 : 0);
-  return p.game->pool().velocity(sim.data(), box) - v0;
+  return p.game->pool().velocity(sim, box) - v0;
 }
 
 TEST(Game, ABulletChangesABoxsVelocityAlongItsPath) {
@@ -288,7 +282,8 @@ TEST(Game, TheSameSeedGivesTheSameScore) {
     Play p(GameKind::kBoxes, {}, go);
     const std::vector<PersonFrame> frames = game_player_frames(world().sk, GameKind::kBoxes, 12.0);
     for (const PersonFrame& f : frames) p.tick(&f);
-    qpos->assign(p.sim().data()->qpos, p.sim().data()->qpos + p.model->nq);
+    const Eigen::VectorXd q = p.sim().qpos();
+    qpos->assign(q.data(), q.data() + q.size());
     return score_fields(GameKind::kBoxes, p.game->score());
   };
   std::vector<double> a, b, c;
@@ -341,7 +336,7 @@ TEST(GameModel, AParkedPoolDoesNotChangeTheWalk) {
     ObjectPool pool(m1.get(), with);
     bool fell0 = false, fell1 = false;
     for (int k = 0; k < 300; ++k) {
-      pool.hold_parked(w1.simulation().data());
+      pool.hold_parked(w1.simulation());
       fell0 |= w0.step(baseline_theta()).fell;
       fell1 |= w1.step(baseline_theta()).fell;
     }

@@ -243,5 +243,85 @@ TEST(Simulation, StepWithTorquesNeverPushesTheRoot) {
   EXPECT_EQ(static_cast<int>(sim.internal_dofs().size()), w.m()->nv - 6);
 }
 
+// a world with a ball of its own beside the character (as a game's pooled stone, game_model.h)
+MjcfOptions with_a_ball() {
+  MjcfOptions o = default_mjcf_options();
+  o.extra_bodies_xml =
+      "    <body name=\"ball\" pos=\"3 0 1\">\n"
+      "      <freejoint name=\"ball_joint\"/>\n"
+      "      <geom name=\"ball_geom\" type=\"sphere\" size=\"0.1\" mass=\"1\"/>\n"
+      "    </body>";
+  return o;
+}
+
+TEST(SimulationFreeBody, PlacedStateReadsBackAndMovesTheBallOnly) {
+  SimWorld w(with_a_ball());
+  Simulation sim = w.simulation();
+  sim.reset(w.standing());
+  const int ball = mj_name2id(w.m(), mjOBJ_BODY, "ball");
+  const int geom = mj_name2id(w.m(), mjOBJ_GEOM, "ball_geom");
+  EXPECT_TRUE(sim.free_body_position(ball).isApprox(Vec3(3, 0, 1)));
+  const Eigen::VectorXd character_before = sim.qpos().head(sim.body_map().qpos_adr[0] + 7);
+  const Quat q(Eigen::AngleAxisd(0.5, Vec3(0, 0, 1)));
+  // an unnormalised orientation is stored normalised
+  sim.place_free_body(ball, Vec3(1, 2, 0.5), Quat(2 * q.coeffs()), Vec3(0, 0, 4), Vec3(1, 0, 0));
+  EXPECT_TRUE(sim.free_body_position(ball).isApprox(Vec3(1, 2, 0.5)));
+  EXPECT_TRUE(sim.free_body_orientation(ball).isApprox(q));
+  EXPECT_TRUE(sim.free_body_velocity(ball).isApprox(Vec3(0, 0, 4)));
+  EXPECT_TRUE(sim.qpos().head(character_before.size()) == character_before);
+  // the derived frames follow at the next step: up at 4 m/s, for 1/900 s
+  step_with_torques(sim, Eigen::VectorXd::Zero(w.m()->nv));
+  EXPECT_TRUE(sim.model_body_position(ball).isApprox(Vec3(1, 2, 0.5)));
+  EXPECT_TRUE(sim.geom_position(geom).isApprox(Vec3(1, 2, 0.5)));
+  EXPECT_TRUE(sim.geom_orientation(geom).isApprox(q));
+  EXPECT_TRUE(sim.model_body_rotation(ball).isApprox(q.toRotationMatrix()));
+  EXPECT_GT(sim.free_body_position(ball).z(), 0.5);
+}
+
+TEST(SimulationFreeBody, TheCharacterCannotBePlaced) {
+  SimWorld w(with_a_ball());
+  Simulation sim = w.simulation();
+  sim.reset(w.standing());
+  const int pelvis = sim.body_map().body[0];
+  const int forearm = sim.body_map().body[kForearmL];
+  EXPECT_THROW(sim.place_free_body(pelvis, Vec3(0, 0, 5), Quat::Identity(), Vec3(9, 0, 0)),
+               std::invalid_argument);
+  EXPECT_THROW(sim.free_body_velocity(forearm), std::invalid_argument);
+  EXPECT_THROW(sim.free_body_position(0), std::invalid_argument);  // the world
+}
+
+TEST(SimulationContacts, ListTheTouchingGeoms) {
+  SimWorld w(with_a_ball());
+  Simulation sim = w.simulation();
+  sim.reset(w.standing());
+  const int ball_geom = mj_name2id(w.m(), mjOBJ_GEOM, "ball_geom");
+  // the ball dropped onto the floor beside the character
+  const int ball = mj_name2id(w.m(), mjOBJ_BODY, "ball");
+  sim.place_free_body(ball, Vec3(3, 0, 0.09), Quat::Identity(), Vec3::Zero());
+  step_with_torques(sim, Eigen::VectorXd::Zero(w.m()->nv));
+  step_with_torques(sim, Eigen::VectorXd::Zero(w.m()->nv));
+  bool ball_on_floor = false, left_foot = false;
+  for (int c = 0; c < sim.contact_count(); ++c) {
+    const GeomContact contact = sim.contact(c);
+    const auto pair = [&](int a, int b) {
+      return (contact.geom1 == a && contact.geom2 == b) ||
+             (contact.geom1 == b && contact.geom2 == a);
+    };
+    ball_on_floor |= pair(ball_geom, sim.floor_geom());
+    left_foot |= pair(sim.foot_geom(Side::kLeft), sim.floor_geom());
+  }
+  EXPECT_TRUE(ball_on_floor);
+  EXPECT_EQ(left_foot, sim.foot_contact(Side::kLeft).touching);
+}
+
+TEST(Simulation, InjectedNanVelocitiesAreEveryVelocity) {
+  SimWorld w;
+  Simulation sim = w.simulation();
+  sim.reset(w.standing());
+  sim.inject_nan_velocities();
+  EXPECT_TRUE(sim.qvel().array().isNaN().all());
+  EXPECT_TRUE(sim.qpos().allFinite());
+}
+
 }  // namespace
 }  // namespace kw
