@@ -1,7 +1,12 @@
 // ./kw play's loop, shared with ./kw demo (which plays the mixed routine with the viewer on).
 #pragma once
 
+#include <memory>
 #include <string>
+
+#include "character/skeleton.h"
+#include "live/play_session.h"
+#include "params/param_table.h"
 
 namespace kw::app {
 
@@ -36,6 +41,15 @@ struct PlayArgs {
 // `args` with the θ source filled in when none is named: the shipped table
 // (default_param_table_path(), docs/optimization.md) when the checkout has it, else the baseline.
 PlayArgs with_default_controller(PlayArgs args);
+
+// The θ source the arguments name (a table, a θ file or the baseline) with the controller
+// settings it goes with, and what of the person the biped copies. Throws InputError.
+struct PlayController {
+  ThetaSource theta;
+  PlayOptions options;
+  std::shared_ptr<const ParamTable> table;  // with --params
+};
+PlayController make_play_controller(const PlayArgs& args, const Skeleton& skeleton);
 
 // Plays and prints the result (one JSON line; a summary line before it unless args.json).
 // Throws InputError for bad arguments or input.

@@ -14,6 +14,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/play_command.h"
 #include "app/walk_setup.h"
 #include "character/character.h"
 #include "character/mjcf.h"
@@ -21,7 +22,7 @@
 #include "games/game_player.h"
 #include "games/game_world.h"
 #include "live/file_source.h"
-#include "live/play_session.h"
+#include "live/play_loop.h"
 #include "motion/retarget.h"
 #include "performer/performance_script.h"
 #include "render/image_io.h"
@@ -115,10 +116,10 @@ void render_game(const RenderArgs& a) {
   const Skeleton skeleton = make_character();
   const GameKind kind = parse_game(a.game);
   auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
-  GameWorld world = make_game_world(skeleton, walk, ThetaSource(), a.game, a.seed);
-  PlaySession& session = *world.session;
-  Game& game = *world.game;
-  const mjModel* model = world.model.get();
+  std::unique_ptr<PlayWorld> world = make_game_world(skeleton, walk, ThetaSource(), a.game, a.seed);
+  PlaySession& session = *world->session;
+  const Game& game = *game_of(*world);
+  const mjModel* model = world->model.get();
   const double seconds = a.walk.seconds > 0 ? a.walk.seconds : 8.0;
   const std::vector<PersonFrame> frames = game_player_frames(skeleton, kind, seconds);
   // the frame with the most thrown objects (and bullets) within 2.5 m of the pelvis, the last
@@ -126,7 +127,7 @@ void render_game(const RenderArgs& a) {
   std::vector<double> best;
   int best_count = -1;
   for (const PersonFrame& f : frames) {
-    game.tick(session, &f);
+    world->rules->tick(session, &f, {});
     const Simulation& sim = session.walker().simulation();
     int near = 0;
     for (int i = 0; i < game.pool().size(); ++i)
@@ -135,7 +136,7 @@ void render_game(const RenderArgs& a) {
         ++near;
     if (near >= best_count) {
       best_count = near;
-      best.assign(sim.data()->qpos, sim.data()->qpos + model->nq);
+      best.assign(sim.qpos().data(), sim.qpos().data() + model->nq);
     }
   }
   RenderOptions ro = default_render_options();
@@ -194,25 +195,36 @@ void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& q
   }
 }
 
-// The biped copying a performance file through the live loop (baseline θ), frame by frame.
+// The biped copying a performance file through the play loop, frame by frame; θ as play
+// chooses it (the shipped table unless --baseline, --params or --theta).
 void render_play(const RenderArgs& a) {
+  PlayArgs args;
+  args.input = a.play;
+  args.params = a.walk.params;
+  args.theta = a.walk.theta_file;
+  args.baseline = a.walk.baseline;
   const Skeleton skeleton = make_character();
-  ModelPtr model = load_model(make_mjcf(skeleton));
   auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
-  PlaySession session(skeleton, model.get(), walk, ThetaSource());
-  FileSource source(a.play, InputFormat::kAuto, false);
-  const long ticks = a.walk.seconds > 0 ? std::lround(a.walk.seconds * kPoseRateHz) : -1;
+  const PlayController c = make_play_controller(with_default_controller(args), skeleton);
+  PlayLoopOptions o;
+  o.pace.paced = false;
+  o.ticks = a.walk.seconds > 0 ? std::lround(a.walk.seconds * kPoseRateHz) : 0;
+  const auto make_world = [&](const std::string&) {
+    return make_play_world(skeleton, walk, c.theta, c.options);
+  };
+  PlayLoop loop(skeleton, make_world, "none",
+                open_performance_source(skeleton, a.play, InputFormat::kAuto, false), nullptr, o);
   std::vector<std::vector<double>> qpos;
-  for (long k = 0; !source.ended() && (ticks < 0 || k < ticks); ++k) {
-    session.tick(source.next());
-    const mjData* d = session.walker().simulation().data();
-    qpos.emplace_back(d->qpos, d->qpos + model->nq);
-  }
+  loop.after_tick = [&](long, double) {
+    const Eigen::VectorXd q = loop.world().session->walker().simulation().qpos();
+    qpos.emplace_back(q.data(), q.data() + q.size());
+  };
+  loop.run();
+  const PlayStats& s = loop.world().session->stats();
   char summary[512];
   std::snprintf(summary, sizeof summary, "%s: %zu frames, %ld falls, upper body %.1f deg off",
-                a.play.c_str(), qpos.size(), session.stats().falls,
-                session.stats().upper_body_error_deg());
-  draw_frames(model.get(), qpos, a, summary);
+                a.play.c_str(), qpos.size(), s.falls, s.upper_body_error_deg());
+  draw_frames(loop.world().model.get(), qpos, a, summary);
 }
 
 void run_render(const RenderArgs& a) {
@@ -256,8 +268,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--game", args->game,
                   "draw a demo game (stones or boxes) played by the scripted player: one PNG");
   cmd->add_option("--seed", args->seed, "the game's seed (default 1)");
-  cmd->add_option("--play", args->play,
-                  "draw the biped copying a performance file (the live loop, baseline θ)");
+  cmd->add_option(
+      "--play", args->play,
+      "draw the biped copying a performance file (the play loop; θ as play chooses it)");
   cmd->callback([args] { run_render(*args); });
 }
 

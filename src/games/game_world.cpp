@@ -1,29 +1,36 @@
 #include "games/game_world.h"
 
-#include "character/mjcf.h"
+#include <utility>
 
 namespace kw {
 
-GameWorld make_game_world(const Skeleton& skeleton, std::shared_ptr<const ReferenceMotion> walk,
-                          const ThetaSource& theta, const std::string& game, unsigned seed,
-                          const PlayOptions& options) {
-  GameWorld w;
-  if (game == "none") {
-    w.model = load_model(make_mjcf(skeleton));
-  } else {
-    GameModelOptions gmo;
-    gmo.seed = seed;
-    w.game_model = std::make_unique<GameModel>(make_game_model(skeleton, parse_game(game), gmo));
-    w.model = load_model(make_mjcf(skeleton, w.game_model->mjcf));
-  }
-  w.session =
-      std::make_unique<PlaySession>(skeleton, w.model.get(), std::move(walk), theta, options);
-  if (w.game_model) {
-    GameOptions go;
-    go.seed = seed;
-    w.game = std::make_unique<Game>(*w.game_model, w.model.get(), go);
-  }
+GameRules::GameRules(std::unique_ptr<GameModel> game_model, const mjModel* model,
+                     GameOptions options)
+    : game_model_(std::move(game_model)), game_(*game_model_, model, options) {}
+
+std::vector<std::string> game_choices() {
+  return {"none", game_name(GameKind::kStones), game_name(GameKind::kBoxes)};
+}
+
+std::unique_ptr<PlayWorld> make_game_world(const Skeleton& skeleton,
+                                           std::shared_ptr<const ReferenceMotion> walk,
+                                           const ThetaSource& theta, const std::string& game,
+                                           unsigned seed, const PlayOptions& options) {
+  if (game == "none") return make_play_world(skeleton, std::move(walk), theta, options);
+  GameModelOptions gmo;
+  gmo.seed = seed;
+  auto game_model = std::make_unique<GameModel>(make_game_model(skeleton, parse_game(game), gmo));
+  std::unique_ptr<PlayWorld> w =
+      make_play_world(skeleton, std::move(walk), theta, options, game_model->mjcf);
+  GameOptions go;
+  go.seed = seed;
+  w->rules = std::make_unique<GameRules>(std::move(game_model), w->model.get(), go);
   return w;
+}
+
+const Game* game_of(const PlayWorld& world) {
+  const auto* rules = dynamic_cast<const GameRules*>(world.rules.get());
+  return rules ? &rules->game() : nullptr;
 }
 
 }  // namespace kw

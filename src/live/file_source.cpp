@@ -1,6 +1,10 @@
 #include "live/file_source.h"
 
+#include <stdexcept>
 #include <utility>
+
+#include "core/error.h"
+#include "performer/performance_script.h"
 
 namespace kw {
 
@@ -27,6 +31,23 @@ const PersonFrame* FileSource::next() {
   current_ = f.frame;
   current_.time_s += loops_ * (duration_s() + 1.0 / kPoseRateHz);
   return &current_;
+}
+
+std::unique_ptr<FileSource> open_performance_source(const Skeleton& skeleton,
+                                                    const std::string& input, InputFormat format,
+                                                    bool loop, const BvhImportOptions& bvh) {
+  if (input.rfind(kRoutinePrefix, 0) != 0)
+    return std::make_unique<FileSource>(read_performance(input, format, bvh), loop);
+  const std::string name = input.substr(std::string(kRoutinePrefix).size());
+  Performance p;
+  try {
+    p.frames = render_performance(skeleton, name);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--input", 0, e.what());
+  }
+  p.format = "routine";
+  p.source = name;
+  return std::make_unique<FileSource>(std::move(p), loop);
 }
 
 }  // namespace kw

@@ -7,18 +7,20 @@
 #include <vector>
 
 #include "input/frame_sanitizer.h"
+#include "live/pose_source.h"
 #include "net/web_server.h"
 
 namespace kw {
 
-class LiveSource {
+class LiveSource : public PoseSource {
  public:
   // `server` must outlive the source
   explicit LiveSource(WebServer& server, const FrameSanitizerOptions& options = {});
 
   // the frame for this tick, or nullptr when none arrived (or the sanitizer found it missing);
   // valid until the next call
-  const PersonFrame* next();
+  const PersonFrame* next() override;
+  std::string name() const override { return "ws"; }
 
   const FrameSanitizerStats& sanitizer_stats() const { return sanitizer_.stats(); }
   long poses_taken() const { return poses_taken_; }  // frames taken from the mailbox

@@ -1,5 +1,7 @@
 #include "net/control_command.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "net/json_fields.h"
@@ -15,19 +17,26 @@ constexpr ControlKind kKinds[] = {
     ControlKind::kPause, ControlKind::kResume, ControlKind::kReset,     ControlKind::kController,
     ControlKind::kPush,  ControlKind::kGame,   ControlKind::kRecording, ControlKind::kFire};
 
+bool name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || c == '.';
+}
+
 // a name the loop looks up in its own list: never a path
 const std::string& safe_name(const json& value, const std::string& where) {
   const std::string& name = net_detail::string_field(value, where, kMaxControlNameLength);
-  for (char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '-' || c == '.';
-    if (!ok) fail(where + ": only letters, digits, '_', '-' and '.' are allowed");
-  }
+  for (char c : name)
+    if (!name_char(c)) fail(where + ": only letters, digits, '_', '-' and '.' are allowed");
   if (name.front() == '.') fail(where + ": may not start with '.'");
   return name;
 }
 
 }  // namespace
+
+bool is_control_name(std::string_view name) {
+  return !name.empty() && name.size() <= kMaxControlNameLength && name.front() != '.' &&
+         std::all_of(name.begin(), name.end(), name_char);
+}
 
 const char* control_kind_name(ControlKind kind) {
   switch (kind) {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <string_view>
 
 namespace kw {
 
@@ -31,6 +32,10 @@ inline constexpr double kMaxPushDuration_s = 2.0;
 inline constexpr double kDefaultPushDuration_s = 0.2;
 // longest game or recording name
 inline constexpr size_t kMaxControlNameLength = 64;
+
+// whether `name` may be sent as a game or recording name (docs/protocol.md, "Names"): 1 to
+// kMaxControlNameLength letters, digits, '_', '-' and '.', not starting with '.'
+bool is_control_name(std::string_view name);
 
 struct ControlCommand {
   ControlKind kind = ControlKind::kPause;

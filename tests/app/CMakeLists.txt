@@ -118,6 +118,10 @@ set_tests_properties(cli.render_play PROPERTIES PASS_REGULAR_EXPRESSION "wave.cs
 add_test(NAME cli.play_loop_goes_on COMMAND timeout -s TERM 8 $<TARGET_FILE:kinectwalker> play
          --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --loop --fast --json)
 set_tests_properties(cli.play_loop_goes_on PROPERTIES PASS_REGULAR_EXPRESSION "\"frames\":[0-9][0-9][0-9][0-9]+")
+# --loop with the viewer served loops the same (it serves until Ctrl-C)
+add_test(NAME cli.play_serve_loop_goes_on COMMAND timeout -s TERM 8 $<TARGET_FILE:kinectwalker> play
+         --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --serve 127.0.0.1:0 --loop --fast --json)
+set_tests_properties(cli.play_serve_loop_goes_on PROPERTIES PASS_REGULAR_EXPRESSION "\"frames\":[0-9][0-9][0-9][0-9]+.*\"viewer\"")
 # the feed-forward mends (docs/walking.md): a mended controller says so in its JSON, a θ file
 # may name it, an unknown mend is refused
 add_test(NAME cli.walk_mended_controller COMMAND kinectwalker walk --seconds 0.5 --controller mended --json)

@@ -1,0 +1,73 @@
+#include "games/game_world.h"
+
+#include <gtest/gtest.h>
+
+#include "character/character.h"
+#include "games/game_player.h"
+#include "live/play_loop.h"
+#include "motion/retarget.h"
+
+namespace kw {
+namespace {
+
+struct Character {
+  Skeleton sk = make_character();
+  std::shared_ptr<const ReferenceMotion> walk = std::make_shared<const ReferenceMotion>(
+      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
+};
+
+TEST(GameWorld, NoneIsThePlainPlayWorld) {
+  Character s;
+  const auto w = make_game_world(s.sk, s.walk, ThetaSource(), "none", 1);
+  EXPECT_EQ(w->rules, nullptr);
+  EXPECT_EQ(game_of(*w), nullptr);
+  const auto plain = make_play_world(s.sk, s.walk, ThetaSource());
+  EXPECT_EQ(w->model->nbody, plain->model->nbody);
+  EXPECT_THROW(make_game_world(s.sk, s.walk, ThetaSource(), "darts", 1), std::invalid_argument);
+  EXPECT_EQ(game_choices(), (std::vector<std::string>{"none", "stones", "boxes"}));
+}
+
+TEST(GameWorld, AGameAddsItsObjectsAndRules) {
+  Character s;
+  const auto w = make_game_world(s.sk, s.walk, ThetaSource(), "boxes", 3);
+  ASSERT_NE(w->rules, nullptr);
+  ASSERT_NE(game_of(*w), nullptr);
+  EXPECT_EQ(w->rules->name(), "boxes");
+  EXPECT_EQ(game_of(*w)->kind(), GameKind::kBoxes);
+  EXPECT_GT(w->model->nbody, make_play_world(s.sk, s.walk, ThetaSource())->model->nbody);
+  // the score as the viewer and the result show it; the two guns held from the start
+  EXPECT_EQ(w->rules->score().front().first, "spawned");
+  EXPECT_EQ(w->rules->objects(w->session->walker().simulation()).size(), 2u);
+}
+
+// the game through the play loop, as ./kw play --game runs it: the scripted player's frames, the
+// throws on their schedule (the first at 2.5 s)
+TEST(GameWorld, AGamePlaysThroughThePlayLoop) {
+  Character s;
+  class Frames : public PoseSource {
+   public:
+    explicit Frames(std::vector<PersonFrame> f) : frames_(std::move(f)) {}
+    const PersonFrame* next() override { return k_ < frames_.size() ? &frames_[k_++] : nullptr; }
+    bool ended() const override { return k_ >= frames_.size(); }
+    std::string name() const override { return "player"; }
+
+   private:
+    std::vector<PersonFrame> frames_;
+    size_t k_ = 0;
+  };
+  PlayLoopOptions o;
+  o.pace.paced = false;
+  const auto make_world = [&](const std::string& game) {
+    return make_game_world(s.sk, s.walk, ThetaSource(), game, 1);
+  };
+  PlayLoop loop(s.sk, make_world, "stones",
+                std::make_unique<Frames>(game_player_frames(s.sk, GameKind::kStones, 4.0)), nullptr,
+                o);
+  loop.run();
+  const GameScore& score = game_of(loop.world())->score();
+  EXPECT_GE(score.spawned, 1);
+  EXPECT_NEAR(score.seconds, loop.stats().ticks / kPoseRateHz, 1e-9);
+}
+
+}  // namespace
+}  // namespace kw
