@@ -111,12 +111,6 @@ void print_result(const PlayArgs& a, const PlayController& c, const PlayLoop& lo
   std::printf("%s\n", out.dump().c_str());
 }
 
-std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 }  // namespace
 
 PlayController make_play_controller(const PlayArgs& a, const Skeleton& skeleton) {
@@ -178,7 +172,7 @@ void add_play_command(CLI::App& app) {
   auto a = std::make_shared<PlayArgs>();
   auto* cmd = app.add_subcommand("play", "a person's poses (a file or live) drive the biped");
   cmd->add_option("--input", a->input,
-                  "performance file, routine:NAME (" + join_names(performance_names()) +
+                  "performance file, routine:NAME (" + join_fields(performance_names(), ", ") +
                       "), or 'ws' for live poses over the WebSocket")
       ->required();
   cmd->add_option("--format", a->format, "input format: " + input_format_names());

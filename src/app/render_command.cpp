@@ -6,7 +6,6 @@
 // the person in the browser tests' fake webcam video.
 // With --game stones|boxes [--seed N] it plays the game with the scripted player
 // (games/game_player.h) and draws the one frame with the most objects in play near the character.
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +18,7 @@
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "core/error.h"
+#include "core/text_split.h"
 #include "games/game_player.h"
 #include "games/game_world.h"
 #include "live/file_source.h"
@@ -26,6 +26,7 @@
 #include "motion/retarget.h"
 #include "performer/performance_script.h"
 #include "render/image_io.h"
+#include "render/person_colours.h"
 #include "render/renderer.h"
 
 namespace kw::app {
@@ -44,14 +45,10 @@ struct RenderArgs {
   unsigned seed = 1;
 };
 
-// rgba of the performer's skin and clothes
-struct PersonColours {
-  std::array<float, 4> skin = {0.87f, 0.67f, 0.53f, 1.0f};
-  std::array<float, 4> shirt = {0.20f, 0.35f, 0.65f, 1.0f};
-  std::array<float, 4> trousers = {0.18f, 0.18f, 0.22f, 1.0f};
-  std::array<float, 4> shoes = {0.08f, 0.08f, 0.08f, 1.0f};
-};
-constexpr PersonColours person_colours;
+void create_parent_folder(const std::string& file) {
+  const auto parent = std::filesystem::path(file).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
 
 // The routine's poses at 30 Hz, frontal, as a contact sheet and an MP4.
 void run_render_performance(const RenderArgs& a) {
@@ -63,20 +60,8 @@ void run_render_performance(const RenderArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw InputError("--performance", 0, e.what());
   }
-  // dressed like a person, so that a pose estimator takes it for one: skin, a shirt, trousers
-  for (int g = 0; g < model->ngeom; ++g) {
-    if (model->geom_bodyid[g] == 0) continue;  // the floor keeps its checker
-    const char* body = mj_id2name(model.get(), mjOBJ_BODY, model->geom_bodyid[g]);
-    if (!body) continue;
-    const std::string name = body;
-    const auto has = [&](const char* part) { return name.find(part) != std::string::npos; };
-    const std::array<float, 4> rgba = has("head") || has("forearm") ? person_colours.skin
-                                      : has("chest") || has("abdomen") || has("upper_arm")
-                                          ? person_colours.shirt
-                                      : has("foot") ? person_colours.shoes
-                                                    : person_colours.trousers;
-    std::copy(rgba.begin(), rgba.end(), model->geom_rgba + 4 * g);
-  }
+  // dressed like a person, so that a pose estimator takes it for one
+  dress_as_person(model.get());
   RenderOptions ro = default_render_options();
   ro.width = a.width;
   ro.height = a.height;
@@ -96,8 +81,7 @@ void run_render_performance(const RenderArgs& a) {
     mj_forward(model.get(), data.get());
     frames.push_back(renderer.render(data.get()));
   }
-  const auto parent = std::filesystem::path(a.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  create_parent_folder(a.out);
   const int n = std::max(1, a.sheet_frames);
   std::vector<Image> picked;
   for (int i = 0; i < n; ++i)
@@ -144,12 +128,8 @@ void render_game(const RenderArgs& a) {
   ro.height = a.height;
   ro.distance = 4.5;
   OffscreenRenderer renderer(model, ro);
-  DataPtr data = make_data(model);
-  std::copy(best.begin(), best.end(), data->qpos);
-  mj_forward(model, data.get());
-  const auto parent = std::filesystem::path(a.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  write_png(renderer.render(data.get()), a.out);
+  create_parent_folder(a.out);
+  write_png(renderer.render_qpos(best), a.out);
   const GameScore& s = game.score();
   std::printf("%s: %.1f s, %ld thrown, %ld hits, %ld falls, %ld shots; %d objects near: %s\n",
               a.game.c_str(), s.seconds, s.spawned, s.hits, s.falls, s.shots, best_count,
@@ -163,13 +143,8 @@ void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& q
   ro.width = a.width;
   ro.height = a.height;
   OffscreenRenderer renderer(model, ro);
-  DataPtr data = make_data(model);
   if (qpos.empty()) throw std::runtime_error("nothing to render: no frame ran");
-  const auto draw = [&](const std::vector<double>& q) {
-    std::copy(q.begin(), q.end(), data->qpos);
-    mj_forward(model, data.get());
-    return renderer.render(data.get());
-  };
+  const auto draw = [&](const std::vector<double>& q) { return renderer.render_qpos(q); };
   // every frame for the video; without one, only the contact sheet's
   std::vector<Image> frames;
   if (a.video && ffmpeg_available())
@@ -180,8 +155,7 @@ void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& q
     const size_t k = std::min<size_t>(qpos.size() - 1, i * qpos.size() / n);
     picked.push_back(frames.empty() ? draw(qpos[k]) : frames[k]);
   }
-  const auto parent = std::filesystem::path(a.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  create_parent_folder(a.out);
   write_png(contact_sheet(picked, std::min(n, 4), 4), a.out);
   std::printf("%s; contact sheet of %d frames: %s\n", summary.c_str(), n, a.out.c_str());
   if (a.video) {
@@ -256,13 +230,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", args->width, "frame width in pixels (default 480)");
   cmd->add_option("--height", args->height, "frame height in pixels (default 360)");
   cmd->add_flag("!--no-video", args->video, "skip the MP4");
-  cmd->add_option(
-      "--performance", args->performance,
-      "draw a scripted routine (posed, not simulated) from the front instead: " + [] {
-        std::string s;
-        for (const std::string& n : performance_names()) s += (s.empty() ? "" : ", ") + n;
-        return s;
-      }());
+  cmd->add_option("--performance", args->performance,
+                  "draw a scripted routine (posed, not simulated) from the front instead: " +
+                      join_fields(performance_names(), ", "));
   cmd->add_option("--from", args->from_s, "with --performance: start time, s");
   cmd->add_option("--to", args->to_s, "with --performance: end time, s (default: its end)");
   cmd->add_option("--game", args->game,

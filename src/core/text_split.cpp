@@ -30,4 +30,13 @@ std::vector<std::string_view> split_fields(std::string_view line, char separator
   }
 }
 
+std::string join_fields(const std::vector<std::string>& fields, std::string_view separator) {
+  std::string out;
+  for (const std::string& f : fields) {
+    if (&f != &fields.front()) out += separator;
+    out += f;
+  }
+  return out;
+}
+
 }  // namespace kw

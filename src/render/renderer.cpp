@@ -147,6 +147,16 @@ void OffscreenRenderer::adjust_scene() {
   }
 }
 
+Image OffscreenRenderer::render_qpos(const std::vector<double>& qpos) {
+  if (static_cast<int>(qpos.size()) != model_->nq)
+    throw std::invalid_argument("OffscreenRenderer::render_qpos: " + std::to_string(qpos.size()) +
+                                " values for nq " + std::to_string(model_->nq));
+  if (!posed_) posed_ = make_data(model_.get());
+  std::copy(qpos.begin(), qpos.end(), posed_->qpos);
+  mj_forward(model_.get(), posed_.get());
+  return render(posed_.get());
+}
+
 Image OffscreenRenderer::render(const mjData* data) {
   if (data == nullptr) throw std::invalid_argument("OffscreenRenderer::render: no data");
   context_->make_current();

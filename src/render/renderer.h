@@ -96,6 +96,10 @@ class OffscreenRenderer {
   // structure) whose positions are computed (mj_forward, mj_step, or mj_kinematics after writing
   // qpos). The data is only read.
   Image render(const mjData* data);
+  // A picture of the model posed at `qpos` (nq values, e.g. a rollout's recorded frames): the
+  // renderer's own state set to it and mj_forward'ed, then render(). Throws std::invalid_argument
+  // for a wrong size.
+  Image render_qpos(const std::vector<double>& qpos);
 
   const RenderOptions& options() const { return options_; }
   // the OpenGL backend in use and the GL renderer's name, for logs
@@ -114,6 +118,7 @@ class OffscreenRenderer {
   mjvOption vis_options_;
   mjrContext render_context_;
   std::vector<uint8_t> rgb_;  // bottom-up pixels read back from OpenGL
+  DataPtr posed_;             // render_qpos's state, made when first needed
 };
 
 }  // namespace kw

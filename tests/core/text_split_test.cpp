@@ -21,5 +21,14 @@ TEST(TextSplit, FieldsAreTrimmedAndEmptyOnesKept) {
   EXPECT_EQ(split_fields("0,0.1,0;0,-0.1,0", ';'), (Fields{"0,0.1,0", "0,-0.1,0"}));
 }
 
+TEST(TextSplit, JoinIsTheInverseOfSplit) {
+  EXPECT_EQ(join_fields({"trunk", "arms", "knees"}, ","), "trunk,arms,knees");
+  EXPECT_EQ(join_fields({"stand"}, ", "), "stand");
+  EXPECT_EQ(join_fields({}, ", "), "");
+  const std::string joined = join_fields({"a", "", "b"}, ",");
+  const std::vector<std::string_view> back = split_fields(joined, ',');
+  EXPECT_EQ(back, (std::vector<std::string_view>{"a", "", "b"}));
+}
+
 }  // namespace
 }  // namespace kw

@@ -215,6 +215,16 @@ TEST(Renderer, SameStateSamePicture) {
   EXPECT_EQ(a.rgb, b.rgb);
 }
 
+// a recorded qpos drawn as the state it came from; the wrong number of values refused
+TEST(Renderer, QposIsDrawnAsItsState) {
+  World w;
+  KW_REQUIRE_RENDERER(r, w.model.get(), RenderOptions());
+  w.stand_at(0.3, 0);
+  const std::vector<double> qpos(w.data->qpos, w.data->qpos + w.model->nq);
+  EXPECT_EQ(r->render_qpos(qpos).rgb, r->render(w.data.get()).rgb);
+  EXPECT_THROW(r->render_qpos(std::vector<double>(3, 0.0)), std::invalid_argument);
+}
+
 TEST(Renderer, CameraAndLightFollowTheTrackedBody) {
   World w;
   KW_REQUIRE_RENDERER(r, w.model.get(), RenderOptions());
