@@ -2,22 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include "character/character.h"
 #include "games/game_player.h"
 #include "live/play_loop.h"
-#include "motion/retarget.h"
+#include "support/play_character.h"
 
 namespace kw {
 namespace {
 
-struct Character {
-  Skeleton sk = make_character();
-  std::shared_ptr<const ReferenceMotion> walk = std::make_shared<const ReferenceMotion>(
-      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
-};
+using test::play_character;
 
 TEST(GameWorld, NoneIsThePlainPlayWorld) {
-  Character s;
+  const test::PlayCharacter& s = play_character();
   const auto w = make_game_world(s.sk, s.walk, ThetaSource(), "none", 1);
   EXPECT_EQ(w->rules, nullptr);
   EXPECT_EQ(game_of(*w), nullptr);
@@ -28,7 +23,7 @@ TEST(GameWorld, NoneIsThePlainPlayWorld) {
 }
 
 TEST(GameWorld, AGameAddsItsObjectsAndRules) {
-  Character s;
+  const test::PlayCharacter& s = play_character();
   const auto w = make_game_world(s.sk, s.walk, ThetaSource(), "boxes", 3);
   ASSERT_NE(w->rules, nullptr);
   ASSERT_NE(game_of(*w), nullptr);
@@ -43,7 +38,7 @@ TEST(GameWorld, AGameAddsItsObjectsAndRules) {
 // the game through the play loop, as ./kw play --game runs it: the scripted player's frames, the
 // throws on their schedule (the first at 2.5 s)
 TEST(GameWorld, AGamePlaysThroughThePlayLoop) {
-  Character s;
+  const test::PlayCharacter& s = play_character();
   class Frames : public PoseSource {
    public:
     explicit Frames(std::vector<PersonFrame> f) : frames_(std::move(f)) {}

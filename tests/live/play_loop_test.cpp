@@ -4,18 +4,16 @@
 
 #include <thread>
 
-#include "character/character.h"
-#include "motion/retarget.h"
 #include "net/raw_ws_client.h"
 #include "performer/performance_script.h"
+#include "support/play_character.h"
 
 namespace kw {
 namespace {
 
 struct World {
-  Skeleton sk = make_character();
-  std::shared_ptr<const ReferenceMotion> walk = std::make_shared<const ReferenceMotion>(
-      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
+  const Skeleton& sk = test::play_character().sk;
+  std::shared_ptr<const ReferenceMotion> walk = test::play_character().walk;
   std::vector<PersonFrame> stand = render_performance(sk, "stand");
 };
 
@@ -208,31 +206,34 @@ TEST(PlayLoop, AGameChosenInTheViewerRebuildsTheWorld) {
   EXPECT_EQ(loop.world().session->stats().frames, 4);
 }
 
-TEST(PlayLoop, ARecordingChosenInTheViewerReplacesTheSource) {
-  Viewer v({control("recording", "wave")});
+// the loop after 3 frames, the viewer having chosen `recording` first
+struct ChosenRecording {
+  Viewer v;
   Worlds worlds;
-  PlayLoopOptions o = unpaced(3);
-  o.recordings = {{"wave", "routine:wave"}};
-  PlayLoop loop(world().sk, worlds.factory(), "none", std::make_unique<FakeSource>(1000),
-                v.server.get(), o);
-  loop.run();
-  EXPECT_EQ(loop.source().name(), "routine:wave");
-  EXPECT_FALSE(loop.live());
-  EXPECT_EQ(worlds.made, 1);
+  std::unique_ptr<PlayLoop> loop;
+  explicit ChosenRecording(const std::string& recording) : v({control("recording", recording)}) {
+    PlayLoopOptions o = unpaced(3);
+    o.recordings = {{"wave", "routine:wave"}};
+    loop = std::make_unique<PlayLoop>(world().sk, worlds.factory(), "none",
+                                      std::make_unique<FakeSource>(1000), v.server.get(), o);
+    loop->run();
+  }
+};
+
+TEST(PlayLoop, ARecordingChosenInTheViewerReplacesTheSource) {
+  const ChosenRecording r("wave");
+  EXPECT_EQ(r.loop->source().name(), "routine:wave");
+  EXPECT_FALSE(r.loop->live());
+  EXPECT_EQ(r.worlds.made, 1);
+  EXPECT_EQ(r.loop->world().session->stats().frames, 3);
 }
 
 TEST(PlayLoop, LiveInputFromTheWebSocket) {
-  Viewer v({control("recording", "live")});
-  Worlds worlds;
-  PlayLoopOptions o = unpaced(3);
-  o.recordings = {{"wave", "routine:wave"}};
-  PlayLoop loop(world().sk, worlds.factory(), "none", std::make_unique<FakeSource>(1000),
-                v.server.get(), o);
-  loop.run();
-  EXPECT_TRUE(loop.live());
-  EXPECT_EQ(loop.source().name(), "ws");
+  const ChosenRecording r("live");
+  EXPECT_TRUE(r.loop->live());
+  EXPECT_EQ(r.loop->source().name(), "ws");
   // no pose came: every frame reuses the last
-  EXPECT_EQ(loop.world().session->stats().frames, 3);
+  EXPECT_EQ(r.loop->world().session->stats().input_frames_reused, 3);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "performer/performance_script.h"
+#include "support/scratch_dir.h"
 
 namespace kw {
 namespace {
@@ -14,9 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RecordingCatalog, TheRoutinesThenTheFolderByFileName) {
-  const fs::path dir = fs::temp_directory_path() / "kw_recording_catalog_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::scratch_dir("live", "recording_catalog");
   for (const char* name : {"mine.csv", "live", "has space.csv", ".hidden"})
     std::ofstream(dir / name) << "x";
   fs::create_directories(dir / "sub.csv");  // not a file

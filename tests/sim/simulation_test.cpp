@@ -254,12 +254,20 @@ MjcfOptions with_a_ball() {
   return o;
 }
 
-TEST(SimulationFreeBody, PlacedStateReadsBackAndMovesTheBallOnly) {
-  SimWorld w(with_a_ball());
+// the character standing beside the ball
+struct BallWorld {
+  SimWorld w{with_a_ball()};
   Simulation sim = w.simulation();
-  sim.reset(w.standing());
-  const int ball = mj_name2id(w.m(), mjOBJ_BODY, "ball");
-  const int geom = mj_name2id(w.m(), mjOBJ_GEOM, "ball_geom");
+  int ball = mj_name2id(w.m(), mjOBJ_BODY, "ball");
+  int ball_geom = mj_name2id(w.m(), mjOBJ_GEOM, "ball_geom");
+  BallWorld() { sim.reset(w.standing()); }
+};
+
+TEST(SimulationFreeBody, PlacedStateReadsBackAndMovesTheBallOnly) {
+  BallWorld b;
+  const SimWorld& w = b.w;
+  Simulation& sim = b.sim;
+  const int ball = b.ball, geom = b.ball_geom;
   EXPECT_TRUE(sim.free_body_position(ball).isApprox(Vec3(3, 0, 1)));
   const Eigen::VectorXd character_before = sim.qpos().head(sim.body_map().qpos_adr[0] + 7);
   const Quat q(Eigen::AngleAxisd(0.5, Vec3(0, 0, 1)));
@@ -279,9 +287,8 @@ TEST(SimulationFreeBody, PlacedStateReadsBackAndMovesTheBallOnly) {
 }
 
 TEST(SimulationFreeBody, TheCharacterCannotBePlaced) {
-  SimWorld w(with_a_ball());
-  Simulation sim = w.simulation();
-  sim.reset(w.standing());
+  BallWorld b;
+  Simulation& sim = b.sim;
   const int pelvis = sim.body_map().body[0];
   const int forearm = sim.body_map().body[kForearmL];
   EXPECT_THROW(sim.place_free_body(pelvis, Vec3(0, 0, 5), Quat::Identity(), Vec3(9, 0, 0)),
@@ -291,15 +298,12 @@ TEST(SimulationFreeBody, TheCharacterCannotBePlaced) {
 }
 
 TEST(SimulationContacts, ListTheTouchingGeoms) {
-  SimWorld w(with_a_ball());
-  Simulation sim = w.simulation();
-  sim.reset(w.standing());
-  const int ball_geom = mj_name2id(w.m(), mjOBJ_GEOM, "ball_geom");
+  BallWorld b;
+  Simulation& sim = b.sim;
+  const int ball_geom = b.ball_geom;
   // the ball dropped onto the floor beside the character
-  const int ball = mj_name2id(w.m(), mjOBJ_BODY, "ball");
-  sim.place_free_body(ball, Vec3(3, 0, 0.09), Quat::Identity(), Vec3::Zero());
-  step_with_torques(sim, Eigen::VectorXd::Zero(w.m()->nv));
-  step_with_torques(sim, Eigen::VectorXd::Zero(w.m()->nv));
+  sim.place_free_body(b.ball, Vec3(3, 0, 0.09), Quat::Identity(), Vec3::Zero());
+  for (int k = 0; k < 2; ++k) step_with_torques(sim, Eigen::VectorXd::Zero(b.w.m()->nv));
   bool ball_on_floor = false, left_foot = false;
   for (int c = 0; c < sim.contact_count(); ++c) {
     const GeomContact contact = sim.contact(c);
