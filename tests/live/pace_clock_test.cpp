@@ -45,20 +45,18 @@ TEST(PaceClock, WithoutRestartsEveryTickBehindCountsAsLate) {
   EXPECT_EQ(clock.restarts(), 0);
 }
 
-TEST(PaceClock, PacedWaitsTakeTheirTimeAndUnpacedOnesNone) {
-  PaceOptions o;
-  o.rate_hz = 100.0;
-  PaceClock paced(o);
+// a clock at `rate_hz`, paced or not, started now; how long `ticks` waits take
+std::chrono::nanoseconds waits(double rate_hz, bool paced, int ticks) {
+  PaceClock clock({.paced = paced, .rate_hz = rate_hz});
   const Clock::time_point t0 = Clock::now();
-  paced.start(t0);
-  for (int k = 0; k < 5; ++k) paced.wait();
-  EXPECT_GE(Clock::now() - t0, std::chrono::milliseconds(50));
-  o.paced = false;
-  PaceClock fast(o);
-  const Clock::time_point t1 = Clock::now();
-  fast.start(t1);
-  for (int k = 0; k < 1000; ++k) fast.wait();
-  EXPECT_LT(Clock::now() - t1, std::chrono::milliseconds(50));
+  clock.start(t0);
+  for (int k = 0; k < ticks; ++k) clock.wait();
+  return Clock::now() - t0;
+}
+
+TEST(PaceClock, PacedWaitsTakeTheirTimeAndUnpacedOnesNone) {
+  EXPECT_GE(waits(100.0, true, 5), std::chrono::milliseconds(50));
+  EXPECT_LT(waits(100.0, false, 1000), std::chrono::milliseconds(50));
 }
 
 }  // namespace
