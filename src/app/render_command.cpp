@@ -180,14 +180,17 @@ void render_play(const RenderArgs& a) {
   const Skeleton skeleton = make_character();
   auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
   const PlayController c = make_play_controller(with_default_controller(args), skeleton);
+  // every frame of the file once, the last too: a looping source stops only at the ticks
+  auto file = open_performance_source(skeleton, a.play, InputFormat::kAuto, /*loop=*/true);
   PlayLoopOptions o;
   o.pace.paced = false;
-  o.ticks = a.walk.seconds > 0 ? std::lround(a.walk.seconds * kPoseRateHz) : 0;
+  o.ticks = std::lround(file->duration_s() * kPoseRateHz);
+  if (a.walk.seconds > 0) o.ticks = std::min(o.ticks, std::lround(a.walk.seconds * kPoseRateHz));
+  if (o.ticks == 0) throw std::runtime_error("nothing to render: no frame ran");
   const auto make_world = [&](const std::string&) {
     return make_play_world(skeleton, walk, c.theta, c.options);
   };
-  PlayLoop loop(skeleton, make_world, "none",
-                open_performance_source(skeleton, a.play, InputFormat::kAuto, false), nullptr, o);
+  PlayLoop loop(skeleton, make_world, "none", std::move(file), nullptr, o);
   std::vector<std::vector<double>> qpos;
   loop.after_tick = [&](long, double) {
     const Eigen::VectorXd q = loop.world().session->walker().simulation().qpos();
