@@ -6,7 +6,6 @@
 // the person in the browser tests' fake webcam video.
 // With --game stones|boxes [--seed N] it plays the game with the scripted player
 // (games/game_player.h) and draws the one frame with the most objects in play near the character.
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,17 +13,20 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/play_command.h"
 #include "app/walk_setup.h"
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "core/error.h"
+#include "core/text_split.h"
 #include "games/game_player.h"
 #include "games/game_world.h"
 #include "live/file_source.h"
-#include "live/play_session.h"
+#include "live/play_loop.h"
 #include "motion/retarget.h"
 #include "performer/performance_script.h"
 #include "render/image_io.h"
+#include "render/person_colours.h"
 #include "render/renderer.h"
 
 namespace kw::app {
@@ -43,14 +45,10 @@ struct RenderArgs {
   unsigned seed = 1;
 };
 
-// rgba of the performer's skin and clothes
-struct PersonColours {
-  std::array<float, 4> skin = {0.87f, 0.67f, 0.53f, 1.0f};
-  std::array<float, 4> shirt = {0.20f, 0.35f, 0.65f, 1.0f};
-  std::array<float, 4> trousers = {0.18f, 0.18f, 0.22f, 1.0f};
-  std::array<float, 4> shoes = {0.08f, 0.08f, 0.08f, 1.0f};
-};
-constexpr PersonColours person_colours;
+void create_parent_folder(const std::string& file) {
+  const auto parent = std::filesystem::path(file).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
 
 // The routine's poses at 30 Hz, frontal, as a contact sheet and an MP4.
 void run_render_performance(const RenderArgs& a) {
@@ -62,20 +60,8 @@ void run_render_performance(const RenderArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw InputError("--performance", 0, e.what());
   }
-  // dressed like a person, so that a pose estimator takes it for one: skin, a shirt, trousers
-  for (int g = 0; g < model->ngeom; ++g) {
-    if (model->geom_bodyid[g] == 0) continue;  // the floor keeps its checker
-    const char* body = mj_id2name(model.get(), mjOBJ_BODY, model->geom_bodyid[g]);
-    if (!body) continue;
-    const std::string name = body;
-    const auto has = [&](const char* part) { return name.find(part) != std::string::npos; };
-    const std::array<float, 4> rgba = has("head") || has("forearm") ? person_colours.skin
-                                      : has("chest") || has("abdomen") || has("upper_arm")
-                                          ? person_colours.shirt
-                                      : has("foot") ? person_colours.shoes
-                                                    : person_colours.trousers;
-    std::copy(rgba.begin(), rgba.end(), model->geom_rgba + 4 * g);
-  }
+  // dressed like a person, so that a pose estimator takes it for one
+  dress_as_person(model.get());
   RenderOptions ro = default_render_options();
   ro.width = a.width;
   ro.height = a.height;
@@ -95,8 +81,7 @@ void run_render_performance(const RenderArgs& a) {
     mj_forward(model.get(), data.get());
     frames.push_back(renderer.render(data.get()));
   }
-  const auto parent = std::filesystem::path(a.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  create_parent_folder(a.out);
   const int n = std::max(1, a.sheet_frames);
   std::vector<Image> picked;
   for (int i = 0; i < n; ++i)
@@ -115,10 +100,10 @@ void render_game(const RenderArgs& a) {
   const Skeleton skeleton = make_character();
   const GameKind kind = parse_game(a.game);
   auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
-  GameWorld world = make_game_world(skeleton, walk, ThetaSource(), a.game, a.seed);
-  PlaySession& session = *world.session;
-  Game& game = *world.game;
-  const mjModel* model = world.model.get();
+  std::unique_ptr<PlayWorld> world = make_game_world(skeleton, walk, ThetaSource(), a.game, a.seed);
+  PlaySession& session = *world->session;
+  const Game& game = *game_of(*world);
+  const mjModel* model = world->model.get();
   const double seconds = a.walk.seconds > 0 ? a.walk.seconds : 8.0;
   const std::vector<PersonFrame> frames = game_player_frames(skeleton, kind, seconds);
   // the frame with the most thrown objects (and bullets) within 2.5 m of the pelvis, the last
@@ -126,16 +111,16 @@ void render_game(const RenderArgs& a) {
   std::vector<double> best;
   int best_count = -1;
   for (const PersonFrame& f : frames) {
-    game.tick(session, &f);
+    world->rules->tick(session, &f, {});
     const Simulation& sim = session.walker().simulation();
     int near = 0;
     for (int i = 0; i < game.pool().size(); ++i)
       if (game.pool().in_play(i) &&
-          (game.pool().position(sim.data(), i) - sim.root_position()).norm() < 2.5)
+          (game.pool().position(sim, i) - sim.root_position()).norm() < 2.5)
         ++near;
     if (near >= best_count) {
       best_count = near;
-      best.assign(sim.data()->qpos, sim.data()->qpos + model->nq);
+      best.assign(sim.qpos().data(), sim.qpos().data() + model->nq);
     }
   }
   RenderOptions ro = default_render_options();
@@ -143,12 +128,8 @@ void render_game(const RenderArgs& a) {
   ro.height = a.height;
   ro.distance = 4.5;
   OffscreenRenderer renderer(model, ro);
-  DataPtr data = make_data(model);
-  std::copy(best.begin(), best.end(), data->qpos);
-  mj_forward(model, data.get());
-  const auto parent = std::filesystem::path(a.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  write_png(renderer.render(data.get()), a.out);
+  create_parent_folder(a.out);
+  write_png(renderer.render_qpos(best), a.out);
   const GameScore& s = game.score();
   std::printf("%s: %.1f s, %ld thrown, %ld hits, %ld falls, %ld shots; %d objects near: %s\n",
               a.game.c_str(), s.seconds, s.spawned, s.hits, s.falls, s.shots, best_count,
@@ -162,13 +143,8 @@ void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& q
   ro.width = a.width;
   ro.height = a.height;
   OffscreenRenderer renderer(model, ro);
-  DataPtr data = make_data(model);
   if (qpos.empty()) throw std::runtime_error("nothing to render: no frame ran");
-  const auto draw = [&](const std::vector<double>& q) {
-    std::copy(q.begin(), q.end(), data->qpos);
-    mj_forward(model, data.get());
-    return renderer.render(data.get());
-  };
+  const auto draw = [&](const std::vector<double>& q) { return renderer.render_qpos(q); };
   // every frame for the video; without one, only the contact sheet's
   std::vector<Image> frames;
   if (a.video && ffmpeg_available())
@@ -179,8 +155,7 @@ void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& q
     const size_t k = std::min<size_t>(qpos.size() - 1, i * qpos.size() / n);
     picked.push_back(frames.empty() ? draw(qpos[k]) : frames[k]);
   }
-  const auto parent = std::filesystem::path(a.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  create_parent_folder(a.out);
   write_png(contact_sheet(picked, std::min(n, 4), 4), a.out);
   std::printf("%s; contact sheet of %d frames: %s\n", summary.c_str(), n, a.out.c_str());
   if (a.video) {
@@ -194,25 +169,39 @@ void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& q
   }
 }
 
-// The biped copying a performance file through the live loop (baseline θ), frame by frame.
+// The biped copying a performance file through the play loop, frame by frame; θ as play
+// chooses it (the shipped table unless --baseline, --params or --theta).
 void render_play(const RenderArgs& a) {
+  PlayArgs args;
+  args.input = a.play;
+  args.params = a.walk.params;
+  args.theta = a.walk.theta_file;
+  args.baseline = a.walk.baseline;
   const Skeleton skeleton = make_character();
-  ModelPtr model = load_model(make_mjcf(skeleton));
   auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
-  PlaySession session(skeleton, model.get(), walk, ThetaSource());
-  FileSource source(a.play, InputFormat::kAuto, false);
-  const long ticks = a.walk.seconds > 0 ? std::lround(a.walk.seconds * kPoseRateHz) : -1;
+  const PlayController c = make_play_controller(with_default_controller(args), skeleton);
+  // every frame of the file once, the last too: a looping source stops only at the ticks
+  auto file = open_performance_source(skeleton, a.play, InputFormat::kAuto, /*loop=*/true);
+  PlayLoopOptions o;
+  o.pace.paced = false;
+  o.ticks = std::lround(file->duration_s() * kPoseRateHz);
+  if (a.walk.seconds > 0) o.ticks = std::min(o.ticks, std::lround(a.walk.seconds * kPoseRateHz));
+  if (o.ticks == 0) throw std::runtime_error("nothing to render: no frame ran");
+  const auto make_world = [&](const std::string&) {
+    return make_play_world(skeleton, walk, c.theta, c.options);
+  };
+  PlayLoop loop(skeleton, make_world, "none", std::move(file), nullptr, o);
   std::vector<std::vector<double>> qpos;
-  for (long k = 0; !source.ended() && (ticks < 0 || k < ticks); ++k) {
-    session.tick(source.next());
-    const mjData* d = session.walker().simulation().data();
-    qpos.emplace_back(d->qpos, d->qpos + model->nq);
-  }
+  loop.after_tick = [&](long, double) {
+    const Eigen::VectorXd q = loop.world().session->walker().simulation().qpos();
+    qpos.emplace_back(q.data(), q.data() + q.size());
+  };
+  loop.run();
+  const PlayStats& s = loop.world().session->stats();
   char summary[512];
   std::snprintf(summary, sizeof summary, "%s: %zu frames, %ld falls, upper body %.1f deg off",
-                a.play.c_str(), qpos.size(), session.stats().falls,
-                session.stats().upper_body_error_deg());
-  draw_frames(model.get(), qpos, a, summary);
+                a.play.c_str(), qpos.size(), s.falls, s.upper_body_error_deg());
+  draw_frames(loop.world().model.get(), qpos, a, summary);
 }
 
 void run_render(const RenderArgs& a) {
@@ -244,20 +233,17 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", args->width, "frame width in pixels (default 480)");
   cmd->add_option("--height", args->height, "frame height in pixels (default 360)");
   cmd->add_flag("!--no-video", args->video, "skip the MP4");
-  cmd->add_option(
-      "--performance", args->performance,
-      "draw a scripted routine (posed, not simulated) from the front instead: " + [] {
-        std::string s;
-        for (const std::string& n : performance_names()) s += (s.empty() ? "" : ", ") + n;
-        return s;
-      }());
+  cmd->add_option("--performance", args->performance,
+                  "draw a scripted routine (posed, not simulated) from the front instead: " +
+                      join_fields(performance_names(), ", "));
   cmd->add_option("--from", args->from_s, "with --performance: start time, s");
   cmd->add_option("--to", args->to_s, "with --performance: end time, s (default: its end)");
   cmd->add_option("--game", args->game,
                   "draw a demo game (stones or boxes) played by the scripted player: one PNG");
   cmd->add_option("--seed", args->seed, "the game's seed (default 1)");
-  cmd->add_option("--play", args->play,
-                  "draw the biped copying a performance file (the live loop, baseline θ)");
+  cmd->add_option(
+      "--play", args->play,
+      "draw the biped copying a performance file (the play loop; θ as play chooses it)");
   cmd->callback([args] { run_render(*args); });
 }
 
