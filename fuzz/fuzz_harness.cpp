@@ -15,7 +15,7 @@
 #include "net/client_message.h"
 #include "optimize/grid_optimizer.h"
 #include "params/content_hash.h"
-#include "params/json_fields.h"
+#include "core/json_fields.h"
 #include "params/param_table.h"
 
 namespace kw::fuzz {

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "optimize/parallel_evaluation.h"
 #include "params/idw.h"
+#include "params/theta_file.h"
 
 namespace kw::app {
 namespace {
@@ -87,10 +88,10 @@ void run_compare(const CompareArgs& a) {
   const ParamTable table = read_param_table_for(a.params, problem.skeleton);
   // each side under the controller its θ belongs to: the table's settings, the θ file's
   ObjectiveOptions table_objective = problem.objective, baseline_objective = problem.objective;
-  apply_controller(table_controller(table, a.params), 0.0, -1.0, table_objective.rollout);
-  ThetaFile baseline_file{baseline_theta(), {}};
+  apply_controller_block(table.controller, table_objective.rollout);
+  ThetaFile baseline_file;  // the baseline θ, the default controller
   if (!a.baseline_theta.empty()) baseline_file = read_theta_file(a.baseline_theta);
-  apply_controller(baseline_file.controller, 0.0, -1.0, baseline_objective.rollout);
+  apply_controller_block(baseline_file.controller, baseline_objective.rollout);
   const std::vector<ModulationParams> set = test_set(a.test_set);
   const int threads = resolve_thread_count(a.threads);
   const int n = static_cast<int>(set.size());
@@ -134,8 +135,8 @@ void run_compare(const CompareArgs& a) {
   const nlohmann::json j = {
       {"params", a.params},
       {"baseline", a.baseline_theta.empty() ? "baseline θ" : a.baseline_theta},
-      {"parameterized_controller", controller_json(table_objective.rollout)},
-      {"baseline_controller", controller_json(baseline_objective.rollout)},
+      {"parameterized_controller", to_json(controller_block_of(table_objective.rollout))},
+      {"baseline_controller", to_json(controller_block_of(baseline_objective.rollout))},
       {"test_set", a.test_set},
       {"points", n},
       {"evaluation_s", 2 * a.half_seconds},

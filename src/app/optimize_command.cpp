@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/walk_setup.h"
@@ -26,9 +27,9 @@ struct OptimizeArgs {
   bool resume = false;
   int threads = 0;  // 0: all cores (per rank under MPI)
   unsigned long long seed = 1;
-  std::string reference;       // base walk BVH; empty: the shipped one
-  double kt = 0.0;             // > 0: the tracking stiffness θ is optimised under
-  double heading_gain = -1.0;  // ≥ 0: the controller's heading gain
+  std::string reference;               // base walk BVH; empty: the shipped one
+  std::optional<double> kt;            // the tracking stiffness θ is optimised under, 1/s²
+  std::optional<double> heading_gain;  // the controller's heading gain
 };
 
 GridSettings settings_for(const OptimizeArgs& a) {
@@ -40,8 +41,11 @@ GridSettings settings_for(const OptimizeArgs& a) {
   else
     throw InputError("--grid", 0, "expected paper or smoke, got '" + a.grid + "'");
   s.seed = a.seed;
-  if (a.kt > 0) s.kt = a.kt;
-  if (a.heading_gain >= 0) s.heading_gain = a.heading_gain;
+  if (a.kt && !(*a.kt > 0)) throw InputError("--kt", 0, "must be positive");
+  if (a.heading_gain && !(*a.heading_gain >= 0))
+    throw InputError("--heading-gain", 0, "must not be negative");
+  s.kt = a.kt.value_or(s.kt);
+  s.heading_gain = a.heading_gain.value_or(s.heading_gain);
   return s;
 }
 
@@ -145,8 +149,9 @@ void drive(const OptimizeArgs& a, const GridSettings& settings, const GridWorld&
 
 void run_optimize(const OptimizeArgs& a) {
   const GridSettings settings = settings_for(a);
-  const GridWorld world = make_grid_world(a.reference, settings.half_seconds,
-                                          {settings.kt, settings.heading_gain, std::nullopt});
+  const GridWorld world =
+      make_grid_world(a.reference, settings.half_seconds,
+                      {.kt = settings.kt, .heading_gain = settings.heading_gain});
   ThreadedEvaluator local(world.problem, a.threads);
   if (!launched_by_mpi()) {
     drive(a, settings, world, local, local.threads(), 1);

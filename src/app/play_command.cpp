@@ -27,6 +27,7 @@
 #include "live/viewer_stream.h"
 #include "motion/retarget.h"
 #include "net/web_server.h"
+#include "params/theta_file.h"
 #include "performer/performance_script.h"
 #include "sim/mujoco_model.h"
 
@@ -173,13 +174,13 @@ void run_play(const PlayArgs& args) {
     // the θ with the controller settings it was tuned under
     const ThetaFile file = read_theta_file(a.theta);
     theta = ThetaSource(file.theta);
-    apply_controller(file.controller, 0.0, -1.0, options.rollout);
+    apply_controller_block(file.controller, options.rollout);
   }
   std::shared_ptr<const ParamTable> table;
   if (!a.params.empty()) {
     // the table with the controller it was optimised under
     table = std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton));
-    apply_controller(table_controller(*table, a.params), 0.0, -1.0, options.rollout);
+    apply_controller_block(table->controller, options.rollout);
     theta = ThetaSource(table);
   }
   std::fprintf(stderr, "[kw] controller: %s\n", describe_controller(a, table.get()).c_str());
@@ -326,7 +327,7 @@ void run_play(const PlayArgs& args) {
                       : a.theta.empty()     ? "baseline"
                                             : "theta:" + a.theta;
   if (table) out["table"] = a.params;
-  out["controller_settings"] = controller_json(options.rollout);
+  out["controller_settings"] = to_json(controller_block_of(options.rollout));
   out["copy"] = a.copy;
   out["frames"] = s.frames;
   out["seconds"] = s.frames / kPoseRateHz;

@@ -15,9 +15,9 @@
 #include "app/commands.h"
 #include "app/walk_setup.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "optimize/robustness_pass.h"
 #include "params/content_hash.h"
-#include "params/json_fields.h"
 
 namespace kw::app {
 namespace {
@@ -96,8 +96,8 @@ void run_refine(const RefineArgs& a) {
     throw InputError(a.params, 0,
                      "the table has had a robustness pass already: refine the table it came from");
   const std::string source_checksum = to_json(source)["checksum"].get<std::string>();
-  const GridWorld world = make_grid_world(a.reference, half_seconds_of(source, a.params),
-                                          table_controller(source, a.params));
+  const GridWorld world =
+      make_grid_world(a.reference, half_seconds_of(source, a.params), source.controller);
   check_character(source.identity, world.identity, a.params);
   if (source.identity.base_walk_hash != world.identity.base_walk_hash)
     throw InputError(

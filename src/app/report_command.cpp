@@ -10,8 +10,8 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "optimize/grid_optimizer.h"
-#include "params/json_fields.h"
 #include "report/param_space_figure.h"
 #include "report/stage_summary.h"
 

@@ -59,7 +59,7 @@ void run_robustness(const RobustnessArgs& a) {
                 : !a.walk.theta_file.empty() ? a.walk.theta_file.c_str()
                                              : "baseline",
                 a.walk.zero_feedback ? " (feedback zeroed)" : "",
-                controller_json(w.rollout).dump().c_str());
+                to_json(controller_block_of(w.rollout)).dump().c_str());
     print_table(s);
     return;
   }
@@ -71,7 +71,7 @@ void run_robustness(const RobustnessArgs& a) {
   j["theta_file"] =
       a.walk.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.theta_file);
   j["params"] = a.walk.params.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.params);
-  j["controller"] = controller_json(w.rollout);
+  j["controller"] = to_json(controller_block_of(w.rollout));
   std::cout << j.dump() << "\n";
 }
 

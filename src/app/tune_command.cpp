@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -14,9 +13,9 @@
 #include "app/commands.h"
 #include "app/walk_setup.h"
 #include "core/error.h"
-#include "core/file_io.h"
 #include "optimize/cmaes.h"
 #include "optimize/parallel_evaluation.h"
+#include "params/theta_file.h"
 #include "robustness/training_suite.h"
 #include "rollout/objective.h"
 
@@ -98,27 +97,25 @@ void run_tune(const TuneArgs& a) {
   const Theta theta = kept_start ? w.theta : theta_of(cma.best_x());
   const ObjectiveResult r =
       evaluate_objective(w.skeleton, w.model.get(), *w.reference, theta, objective);
-  nlohmann::json j = {{"format", "kinectwalker-theta"},
-                      {"version", 1},
-                      {"theta", to_json(theta)},
-                      {"controller", controller_json(w.rollout)},
-                      {"E", r.E},
-                      {"fell", r.fell()},
-                      {"distance_m", r.halves[0].distance_m + r.halves[1].distance_m},
-                      {"reference", w.reference_name},
-                      {"P", {w.p.x, w.p.y, w.p.z}},
-                      {"seed", a.seed},
-                      {"iterations", cma.iteration()},
-                      {"evaluations", cma.evaluations()},
-                      {"stop", cma.stop_reason()},
-                      {"start_E", start_E},
-                      {"references", references.size()},
-                      {"E_all_references", kept_start ? start_E : cma.best_fitness()},
-                      {"kept_start", kept_start},
-                      {"training_suite", a.training_suite}};
-  const auto parent = std::filesystem::path(a.out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  write_file_atomic(a.out, j.dump(2) + "\n");
+  ThetaFile file;
+  file.theta = theta;
+  file.controller = controller_block_of(w.rollout);
+  file.record = {{"E", r.E},
+                 {"fell", r.fell()},
+                 {"distance_m", r.halves[0].distance_m + r.halves[1].distance_m},
+                 {"reference", w.reference_name},
+                 {"P", {w.p.x, w.p.y, w.p.z}},
+                 {"seed", a.seed},
+                 {"iterations", cma.iteration()},
+                 {"evaluations", cma.evaluations()},
+                 {"stop", cma.stop_reason()},
+                 {"start_E", start_E},
+                 {"references", references.size()},
+                 {"E_all_references", kept_start ? start_E : cma.best_fitness()},
+                 {"kept_start", kept_start},
+                 {"training_suite", a.training_suite}};
+  write_theta_file(a.out, file);
+  const nlohmann::json j = to_json(file);
   std::printf("%s\n", j.dump().c_str());
 }
 

@@ -85,7 +85,7 @@ void run_walk(const WalkArgs& a) {
   j["reference"] = w.reference_name;
   j["P"] = {w.p.x, w.p.y, w.p.z};
   j["theta"] = to_json(w.theta);
-  j["controller"] = controller_json(w.rollout);
+  j["controller"] = to_json(controller_block_of(w.rollout));
   if (!a.params.empty()) j["params"] = a.params;
   if (w.rollout.push.active())
     j["push"] = {{"force_n", w.rollout.push.force_n},

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "core/error.h"
-
 namespace kw {
 
 std::array<double, Theta::kSize> Theta::to_array() const {
@@ -42,23 +40,18 @@ nlohmann::json to_json(const Theta& theta) {
   return j;
 }
 
-Theta theta_from_json(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object()) throw InputError(source, 0, "θ must be a JSON object of named gains");
+Theta theta_from_json(const nlohmann::json& j, const json_fields::Where& where, bool every_gain) {
+  namespace jf = json_fields;
+  if (!j.is_object()) jf::fail(where, "expected an object of the ten named gains");
   auto v = baseline_theta().to_array();
   for (int i = 0; i < Theta::kSize; ++i) {
     const char* name = Theta::names()[i];
-    if (!j.contains(name)) continue;
-    if (!j[name].is_number())
-      throw InputError(source, 0, std::string("θ field ") + name + " is not a number");
-    v[i] = j[name].get<double>();
-    if (!std::isfinite(v[i]))
-      throw InputError(source, 0, std::string("θ field ") + name + " is not finite");
+    if (every_gain || j.contains(name))
+      v[i] = jf::finite_number(jf::member(j, where, name), where / name);
   }
-  for (const auto& [key, value] : j.items()) {
-    bool known = false;
-    for (const char* name : Theta::names()) known = known || key == name;
-    if (!known) throw InputError(source, 0, "unknown θ field '" + key + "'");
-  }
+  static_assert(Theta::kSize == 10, "name every gain below");
+  const auto& n = Theta::names();
+  jf::known_fields(j, where, {n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7], n[8], n[9]});
   return Theta::from_array(v);
 }
 

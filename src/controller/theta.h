@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_fields.h"
+
 namespace kw {
 
 // Defaults: the baseline θ for this character and the base walk: CMA-ES (λ 24, σ 0.3, seed 1,
@@ -42,8 +44,10 @@ inline Theta baseline_theta() {
 }
 
 nlohmann::json to_json(const Theta& theta);
-// Reads an object with the ten named fields (missing ones keep the baseline); throws
-// InputError naming `source` and the field for a wrong type or a non-finite value.
-Theta theta_from_json(const nlohmann::json& j, const std::string& source);
+// Reads an object of the ten named gains: each a finite number, any other field refused; with
+// `every_gain`, each must be there, else missing ones keep the baseline's value. Throws
+// InputError naming the source and the field (core/json_fields.h).
+Theta theta_from_json(const nlohmann::json& j, const json_fields::Where& where,
+                      bool every_gain = false);
 
 }  // namespace kw

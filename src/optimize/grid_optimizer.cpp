@@ -8,8 +8,8 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/json_fields.h"
 #include "params/content_hash.h"
-#include "params/json_fields.h"
 
 namespace kw {
 
@@ -199,6 +199,8 @@ ParamTable GridOptimizer::table() const {
   t.identity = identity_;
   t.grid = settings_.grid;
   t.settings = to_json(settings_);
+  t.controller.kt = settings_.kt;
+  t.controller.heading_gain = settings_.heading_gain;
   t.points = done_;
   return t;
 }
@@ -215,8 +217,8 @@ nlohmann::json GridOptimizer::checkpoint() const {
              {"best_E", stage_best_E_},
              {"evaluations", stage_evaluations_},
              {"seconds", stage_seconds_}};
-  nlohmann::json j = {{"format", kGridCheckpointFormat},
-                      {"version", kGridCheckpointVersion},
+  nlohmann::json j = {{"format", kGridCheckpointFormat.name},
+                      {"version", kGridCheckpointFormat.version},
                       {"settings", to_json(settings_)},
                       {"table", param_table_body(table())},
                       {"progress",
@@ -234,7 +236,7 @@ nlohmann::json GridOptimizer::checkpoint() const {
 GridOptimizer GridOptimizer::from_checkpoint(const nlohmann::json& j, const std::string& source,
                                              const GridSettings& settings,
                                              const TableIdentity& identity) {
-  jf::expect_format(j, source, kGridCheckpointFormat, kGridCheckpointVersion);
+  jf::expect_format(j, source, kGridCheckpointFormat);
   verify_checksum(j, source);
   const jf::Where top{source, ""};
   // the checkpoint must come from the same run: settings (grid, seed, …) and character/base walk
@@ -308,7 +310,7 @@ GridOptimizer GridOptimizer::from_checkpoint(const nlohmann::json& j, const std:
 
 nlohmann::json read_grid_checkpoint(const std::string& path) {
   nlohmann::json j = jf::parse(read_text_file(path, kMaxCheckpointBytes), path);
-  jf::expect_format(j, path, kGridCheckpointFormat, kGridCheckpointVersion);
+  jf::expect_format(j, path, kGridCheckpointFormat);
   verify_checksum(j, path);
   return j;
 }

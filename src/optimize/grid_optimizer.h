@@ -26,8 +26,7 @@
 
 namespace kw {
 
-inline constexpr const char* kGridCheckpointFormat = "kw-grid-checkpoint";
-inline constexpr int kGridCheckpointVersion = 1;
+inline constexpr json_fields::FileFormat kGridCheckpointFormat = {"kw-grid-checkpoint", 1};
 
 struct GridSettings {
   GridDefinition grid = paper_grid();

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/json_fields.h"
 #include "optimize/cmaes.h"
 #include "optimize/grid_schedule.h"
-#include "params/json_fields.h"
 
 namespace kw {
 
@@ -22,7 +22,7 @@ constexpr double kWorstE = 1e12;
 
 nlohmann::json to_json(const RobustnessSettings& s) {
   nlohmann::json offsets = nlohmann::json::array();
-  for (const ModulationParams& o : s.offsets) offsets.push_back(jf::to_json(o));
+  for (const ModulationParams& o : s.offsets) offsets.push_back(to_json(o));
   return {{"offsets", offsets},
           {"lambda", s.lambda},
           {"sigma0", s.sigma0},

@@ -6,8 +6,8 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/json_fields.h"
 #include "params/content_hash.h"
-#include "params/json_fields.h"
 
 namespace kw {
 
@@ -27,19 +27,23 @@ std::vector<double> ascending_axis(const nlohmann::json& j, const jf::Where& whe
   return v;
 }
 
-Theta theta_field(const nlohmann::json& j, const jf::Where& where) {
-  if (!j.is_object()) jf::fail(where, "expected an object of the ten named gains");
-  // a table must name every gain: a missing one would silently take the baseline's value
-  for (const char* name : Theta::names())
-    jf::finite_number(jf::member(j, where, name), where / name);
-  return theta_from_json(j, where.source + ": " + where.path);
+}  // namespace
+
+nlohmann::json to_json(const ModulationParams& p) {
+  return nlohmann::json::array({p.x, p.y, p.z});
 }
 
-}  // namespace
+ModulationParams p_from_json(const nlohmann::json& j, const jf::Where& where) {
+  const std::vector<double> v = jf::number_array(j, where, 3);
+  if (v.size() != 3) jf::fail(where, "expected [P_x, P_y, P_z]");
+  for (double x : v)
+    if (std::abs(x) > 1.0) jf::fail(where, "each component must be within [-1, 1] m");
+  return {v[0], v[1], v[2]};
+}
 
 nlohmann::json to_json(const PointAttempt& a) {
   nlohmann::json j = {
-      {"stage", a.stage},     {"P", jf::to_json(a.P)},      {"E", a.E},
+      {"stage", a.stage},     {"P", to_json(a.P)},          {"E", a.E},
       {"success", a.success}, {"iterations", a.iterations}, {"evaluations", a.evaluations},
       {"seconds", a.seconds}};
   if (a.robustness_pass) j["robustness_pass"] = true;
@@ -51,7 +55,7 @@ PointAttempt point_attempt_from_json(const nlohmann::json& j, const std::string&
   const jf::Where w{source, path};
   PointAttempt a;
   a.stage = static_cast<int>(jf::integer(jf::member(j, w, "stage"), w / "stage", 0, 1000));
-  a.P = jf::p_vector(jf::member(j, w, "P"), w / "P");
+  a.P = p_from_json(jf::member(j, w, "P"), w / "P");
   a.E = jf::finite_number(jf::member(j, w, "E"), w / "E");
   a.success = jf::boolean(jf::member(j, w, "success"), w / "success");
   a.iterations =
@@ -117,14 +121,24 @@ void check_character(const TableIdentity& table, const TableIdentity& current,
                          std::to_string(current.character_mass_kg) + " kg)");
 }
 
+namespace {
+
+nlohmann::json settings_with_controller(const ParamTable& t) {
+  nlohmann::json settings = t.settings;
+  settings.update(to_json(t.controller));
+  return settings;
+}
+
+}  // namespace
+
 nlohmann::json param_table_body(const ParamTable& t) {
   nlohmann::json points = nlohmann::json::array();
   for (const TablePoint& p : t.points) {
     nlohmann::json attempts = nlohmann::json::array();
     for (const PointAttempt& a : p.attempts) attempts.push_back(to_json(a));
     points.push_back({{"grid_index", p.grid_index},
-                      {"requested_P", jf::to_json(p.requested_P)},
-                      {"effective_P", jf::to_json(p.effective_P)},
+                      {"requested_P", to_json(p.requested_P)},
+                      {"effective_P", to_json(p.effective_P)},
                       {"theta", to_json(p.theta)},
                       {"E", p.E},
                       {"success", p.success},
@@ -141,7 +155,7 @@ nlohmann::json param_table_body(const ParamTable& t) {
             {"character_dofs", t.identity.character_dofs},
             {"character_mass_kg", t.identity.character_mass_kg}}},
           {"grid", {{"name", t.grid.name}, {"x", t.grid.x}, {"y", t.grid.y}, {"z", t.grid.z}}},
-          {"settings", t.settings},
+          {"settings", settings_with_controller(t)},
           {"points", points}};
 }
 
@@ -168,9 +182,10 @@ ParamTable param_table_from_body(const nlohmann::json& body, const std::string& 
   t.grid.x = ascending_axis(jf::member(grid, wg, "x"), wg / "x");
   t.grid.y = ascending_axis(jf::member(grid, wg, "y"), wg / "y");
   t.grid.z = ascending_axis(jf::member(grid, wg, "z"), wg / "z");
-  // settings: free-form, but an object
+  // settings: free-form, but an object, and the controller block's fields in it typed
   t.settings = jf::member(body, top, "settings");
   if (!t.settings.is_object()) jf::fail(top / "settings", "expected an object");
+  t.controller = controller_block_from_json(t.settings, top / "settings", OtherFields::kIgnored);
   // points
   const jf::Where wp = top / "points";
   const nlohmann::json& points = jf::array(jf::member(body, top, "points"), wp);
@@ -183,11 +198,12 @@ ParamTable param_table_from_body(const nlohmann::json& body, const std::string& 
         jf::integer(jf::member(j, w, "grid_index"), w / "grid_index", 0, t.grid.size() - 1));
     if (!seen.insert(p.grid_index).second)
       jf::fail(w / "grid_index", "grid point " + std::to_string(p.grid_index) + " listed twice");
-    p.requested_P = jf::p_vector(jf::member(j, w, "requested_P"), w / "requested_P");
+    p.requested_P = p_from_json(jf::member(j, w, "requested_P"), w / "requested_P");
     if (!same_p(p.requested_P, t.grid.point(p.grid_index)))
       jf::fail(w / "requested_P", "is not grid point " + std::to_string(p.grid_index));
-    p.effective_P = jf::p_vector(jf::member(j, w, "effective_P"), w / "effective_P");
-    p.theta = theta_field(jf::member(j, w, "theta"), w / "theta");
+    p.effective_P = p_from_json(jf::member(j, w, "effective_P"), w / "effective_P");
+    // a table must name every gain: a missing one would silently take the baseline's value
+    p.theta = theta_from_json(jf::member(j, w, "theta"), w / "theta", true);
     p.E = jf::finite_number(jf::member(j, w, "E"), w / "E");
     p.success = jf::boolean(jf::member(j, w, "success"), w / "success");
     p.stage = static_cast<int>(jf::integer(jf::member(j, w, "stage"), w / "stage", 0, 1000));
@@ -211,14 +227,14 @@ ParamTable param_table_from_body(const nlohmann::json& body, const std::string& 
 
 nlohmann::json to_json(const ParamTable& table) {
   nlohmann::json j = param_table_body(table);
-  j["format"] = kParamTableFormat;
-  j["version"] = kParamTableVersion;
+  j["format"] = kParamTableFormat.name;
+  j["version"] = kParamTableFormat.version;
   add_checksum(j);
   return j;
 }
 
 ParamTable param_table_from_json(const nlohmann::json& document, const std::string& source) {
-  jf::expect_format(document, source, kParamTableFormat, kParamTableVersion);
+  jf::expect_format(document, source, kParamTableFormat);
   verify_checksum(document, source);
   ParamTable t = param_table_from_body(document, source, "");
   if (t.points.empty()) throw InputError(source, 0, "the table has no points");
@@ -227,6 +243,15 @@ ParamTable param_table_from_json(const nlohmann::json& document, const std::stri
 
 ParamTable read_param_table(const std::string& path) {
   return param_table_from_json(jf::parse(read_text_file(path, kMaxTableBytes), path), path);
+}
+
+ParamTable read_param_table_for(const std::string& path, const Skeleton& skeleton) {
+  ParamTable t = read_param_table(path);
+  check_character(t.identity, make_table_identity(skeleton, "", ""), path);
+  bool any = false;
+  for (const TablePoint& p : t.points) any = any || p.success;
+  if (!any) throw InputError(path, 0, "the table has no successful point to blend");
+  return t;
 }
 
 void write_param_table(const std::string& path, const ParamTable& table) {

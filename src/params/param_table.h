@@ -7,7 +7,8 @@
 //    "identity": {"base_walk", "base_walk_hash", "character_bodies", "character_dofs",
 //                 "character_mass_kg"},
 //    "grid": {"name", "x": [...], "y": [...], "z": [...]},
-//    "settings": {...the optimiser settings that made it...},
+//    "settings": {...the optimiser settings that made it, among them the controller's "kt" and
+//                 "heading_gain" (params/controller_block.h)...},
 //    "points": [{"grid_index", "requested_P", "effective_P", "theta", "E", "success", "stage",
 //                "iterations", "evaluations", "seconds", "attempts": [...]}, ...]}
 // Points are listed in the order they were optimised. docs/optimization.md describes each field.
@@ -20,12 +21,13 @@
 
 #include "character/skeleton.h"
 #include "controller/theta.h"
+#include "core/json_fields.h"
+#include "params/controller_block.h"
 #include "reference/modulated_reference.h"
 
 namespace kw {
 
-inline constexpr const char* kParamTableFormat = "kw-param-table";
-inline constexpr int kParamTableVersion = 1;
+inline constexpr json_fields::FileFormat kParamTableFormat = {"kw-param-table", 1};
 
 // The grid of P the table covers (docs/design.md §7): every combination of the three axes, metres.
 struct GridDefinition {
@@ -74,6 +76,10 @@ struct PointAttempt {
   bool robustness_pass = false;
 };
 
+// P as [P_x, P_y, P_z], and back: each component within [-1, 1] m
+nlohmann::json to_json(const ModulationParams& p);
+ModulationParams p_from_json(const nlohmann::json& j, const json_fields::Where& where);
+
 nlohmann::json to_json(const PointAttempt& attempt);
 // Throws InputError naming `source` and the field path `path` for a missing or ill-typed field.
 PointAttempt point_attempt_from_json(const nlohmann::json& j, const std::string& source,
@@ -100,7 +106,10 @@ struct ParamTable {
   TableIdentity identity;
   GridDefinition grid;
   nlohmann::json settings = nlohmann::json::object();  // the optimiser settings (informational)
-  std::vector<TablePoint> points;                      // in the order they were optimised
+  // the controller θ was optimised under: written into and read from `settings` (its kt and
+  // heading_gain), so a table of the legacy controller is the same file as ever
+  ControllerBlock controller;
+  std::vector<TablePoint> points;  // in the order they were optimised
 };
 
 // The table as a versioned JSON document with its checksum.
@@ -115,6 +124,9 @@ ParamTable param_table_from_body(const nlohmann::json& body, const std::string& 
                                  const std::string& path);
 
 ParamTable read_param_table(const std::string& path);
+// The table at `path`, refused unless it belongs to `skeleton` and has a successful point to
+// blend (what the commands that walk with a table read).
+ParamTable read_param_table_for(const std::string& path, const Skeleton& skeleton);
 // Writes atomically (core/file_io.h), creating the parent folder if needed.
 void write_param_table(const std::string& path, const ParamTable& table);
 

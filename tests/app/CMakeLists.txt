@@ -52,12 +52,12 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_kt.json "{\"theta\": {}, \"cont
 add_test(NAME cli.theta_bad_kt_is_refused COMMAND kinectwalker walk --seconds 0.5
          --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_kt.json)
 set_tests_properties(cli.theta_bad_kt_is_refused PROPERTIES PASS_REGULAR_EXPRESSION
-  "theta_bad_kt.json.*controller.kt is outside")
+  "theta_bad_kt.json: controller.kt: -5 is outside \\[1, 10000\\]")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_key.json "{\"theta\": {}, \"controller\": {\"Kt\": 400}}")
 add_test(NAME cli.theta_unknown_controller_field_is_refused COMMAND kinectwalker play --input routine:wave
          --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_bad_key.json)
 set_tests_properties(cli.theta_unknown_controller_field_is_refused PROPERTIES PASS_REGULAR_EXPRESSION
-  "unknown controller field 'Kt'")
+  "controller: unknown field 'Kt'")
 # the shipped robust θ (Kt 400, heading goal; docs/walking.md) walks a reference 3 cm lower
 # through the whole 20 s evaluation and the wave performance without a fall (the baseline θ falls
 # at 3.8 s and 3 times)

@@ -136,9 +136,13 @@ TEST(WalkingController, NoTouchdownExtendsTheStep) {
 TEST(Theta, RoundTripsThroughJsonAndRejectsUnknownFields) {
   Theta t = baseline_theta();
   t.swing_pos_sag = 1.7;
-  EXPECT_EQ(theta_from_json(to_json(t), "t.json").swing_pos_sag, 1.7);
-  EXPECT_THROW(theta_from_json(nlohmann::json{{"K_bogus", 1.0}}, "t.json"), InputError);
-  EXPECT_THROW(theta_from_json(nlohmann::json{{"c5", "x"}}, "t.json"), InputError);
+  const json_fields::Where where{"t.json", "theta"};
+  EXPECT_EQ(theta_from_json(to_json(t), where).swing_pos_sag, 1.7);
+  EXPECT_THROW(theta_from_json(nlohmann::json{{"K_bogus", 1.0}}, where), InputError);
+  EXPECT_THROW(theta_from_json(nlohmann::json{{"c5", "x"}}, where), InputError);
+  // gains left out keep the baseline's, unless every gain is asked for
+  EXPECT_EQ(theta_from_json(nlohmann::json{{"c5", 0.5}}, where).stance_pos, t.stance_pos);
+  EXPECT_THROW(theta_from_json(nlohmann::json{{"c5", 0.5}}, where, true), InputError);
 }
 
 }  // namespace

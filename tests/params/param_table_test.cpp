@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "params/content_hash.h"
+#include "params/file_errors.h"
 #include "params/test_table.h"
 
 namespace kw {
@@ -28,15 +29,8 @@ std::string temp_path(const std::string& name) {
 
 // the error message of reading `text` as a table file, "" if it was accepted
 std::string read_error(const std::string& text) {
-  const std::string path = temp_path("bad.json");
-  std::ofstream(path, std::ios::binary) << text;
-  try {
-    read_param_table(path);
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), path);
-    return e.what();
-  }
-  return "";
+  return test::read_error("param_table_test", text,
+                          [](const std::string& path) { read_param_table(path); });
 }
 
 // the test table's document after `edit`, re-checksummed so that only the edit is wrong
@@ -114,9 +108,9 @@ TEST(ParamTable, WrongFormatOrVersionIsRefused) {
 // Well-formed files with bad content name the field.
 TEST(ParamTable, BadFieldsAreRefusedByName) {
   EXPECT_THAT(read_error(edited([](nlohmann::json& j) { j["points"][3].erase("theta"); })),
-              HasSubstr("points[3].theta: missing"));
+              HasSubstr("points[3]: missing field 'theta'"));
   EXPECT_THAT(read_error(edited([](nlohmann::json& j) { j["points"][2]["theta"].erase("c5"); })),
-              HasSubstr("points[2].theta.c5: missing"));
+              HasSubstr("points[2].theta: missing field 'c5'"));
   EXPECT_THAT(read_error(edited([](nlohmann::json& j) { j["points"][1]["E"] = "low"; })),
               HasSubstr("points[1].E: expected a number"));
   EXPECT_THAT(read_error(edited([](nlohmann::json& j) {

@@ -1,0 +1,33 @@
+#include "optimize/grid_world.h"
+
+#include "character/mjcf.h"
+
+namespace kw {
+
+std::string motion_bytes(const Motion& m) {
+  std::string bytes;
+  auto put = [&](double v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(m.fps);
+  for (const Pose& p : m.frames) {
+    for (int i = 0; i < 3; ++i) put(p.root_position[i]);
+    for (const Quat& q : p.rotations)
+      for (double c : {q.w(), q.x(), q.y(), q.z()}) put(c);
+  }
+  return bytes;
+}
+
+GridWorld make_grid_world(const Skeleton& skeleton, Motion base_walk,
+                          const std::string& base_walk_name, double half_seconds,
+                          const ControllerBlock& controller) {
+  GridWorld g;
+  apply_controller_block(controller, g.problem.objective.rollout);
+  g.problem.skeleton = skeleton;
+  std::string warning;
+  g.problem.model = load_model(make_mjcf(g.problem.skeleton), &warning);
+  g.problem.base_walk = std::move(base_walk);
+  g.problem.objective.half_seconds = half_seconds;
+  g.identity = make_table_identity(skeleton, base_walk_name, motion_bytes(g.problem.base_walk));
+  return g;
+}
+
+}  // namespace kw

@@ -1,0 +1,111 @@
+#include "params/controller_block.h"
+
+namespace kw {
+
+namespace jf = json_fields;
+
+namespace {
+
+// the ranges a block's settings are refused outside of
+constexpr double kMaxKt = 1e4;                   // 1/s²
+constexpr double kMaxHeadingGain = 10.0;         // per rad of yaw error
+constexpr double kMaxApparentInertia = 1e4;      // kg m²
+constexpr double kMinTorqueTimeConstant = 1e-3;  // s
+constexpr double kMaxTorqueTimeConstant = 10.0;  // s
+constexpr double kMaxComplianceTouchdown = 1.0;  // s
+
+std::optional<double> number(const nlohmann::json& c, const jf::Where& where, const char* name,
+                             double min, double max) {
+  const nlohmann::json* v = jf::find(c, name);
+  if (!v) return std::nullopt;
+  return jf::number_in(*v, where / name, min, max);
+}
+
+std::optional<bool> flag(const nlohmann::json& c, const jf::Where& where, const char* name) {
+  const nlohmann::json* v = jf::find(c, name);
+  if (!v) return std::nullopt;
+  return jf::boolean(*v, where / name);
+}
+
+// "compliance": [hip, knee, ankle, T] and its two companions
+std::optional<LegComplianceSettings> compliance(const nlohmann::json& c, const jf::Where& where) {
+  const nlohmann::json* v = jf::find(c, "compliance");
+  if (!v) return std::nullopt;
+  const jf::Where w = where / "compliance";
+  jf::array_of(*v, w, 4);
+  LegComplianceSettings l;
+  l.hip = jf::number_in((*v)[0], w[0], 0.0, kMaxApparentInertia);
+  l.knee = jf::number_in((*v)[1], w[1], 0.0, kMaxApparentInertia);
+  l.ankle = jf::number_in((*v)[2], w[2], 0.0, kMaxApparentInertia);
+  l.torque_time_constant =
+      jf::number_in((*v)[3], w[3], kMinTorqueTimeConstant, kMaxTorqueTimeConstant);
+  l.swing_leg_only = flag(c, where, "compliance_swing_leg_only").value_or(false);
+  l.touchdown_s =
+      number(c, where, "compliance_touchdown_s", 0.0, kMaxComplianceTouchdown).value_or(0.0);
+  return l;
+}
+
+}  // namespace
+
+ControllerBlock controller_block_from_json(const nlohmann::json& c, const jf::Where& where,
+                                           OtherFields others) {
+  if (!c.is_object()) jf::fail(where, "expected an object");
+  ControllerBlock b;
+  b.kt = number(c, where, "kt", 1.0, kMaxKt);
+  b.heading_gain = number(c, where, "heading_gain", 0.0, kMaxHeadingGain);
+  b.feedforward_mended = flag(c, where, "feedforward_mended");
+  b.compliance = compliance(c, where);
+  b.flat_stance_foot = flag(c, where, "flat_stance_foot");
+  b.extension_holds_swing_hip = flag(c, where, "extension_holds_swing_hip");
+  b.stance_height_servo = number(c, where, "stance_height_servo", 0.0, 1.0);
+  if (others == OtherFields::kRefused)
+    jf::known_fields(c, where,
+                     {"kt", "heading_gain", "feedforward_mended", "compliance",
+                      "compliance_swing_leg_only", "compliance_touchdown_s", "flat_stance_foot",
+                      "extension_holds_swing_hip", "stance_height_servo"});
+  return b;
+}
+
+nlohmann::json to_json(const ControllerBlock& b) {
+  nlohmann::json j = nlohmann::json::object();
+  if (b.kt) j["kt"] = *b.kt;
+  if (b.heading_gain) j["heading_gain"] = *b.heading_gain;
+  // the research settings only when on
+  if (b.feedforward_mended.value_or(false)) j["feedforward_mended"] = true;
+  if (b.compliance && b.compliance->enabled()) {
+    const LegComplianceSettings& l = *b.compliance;
+    j["compliance"] = {l.hip, l.knee, l.ankle, l.torque_time_constant};
+    if (l.swing_leg_only) j["compliance_swing_leg_only"] = true;
+    if (l.swing_leg_only && l.touchdown_s > 0.0) j["compliance_touchdown_s"] = l.touchdown_s;
+  }
+  if (b.flat_stance_foot.value_or(false)) j["flat_stance_foot"] = true;
+  if (b.extension_holds_swing_hip.value_or(false)) j["extension_holds_swing_hip"] = true;
+  if (b.stance_height_servo.value_or(0.0) > 0.0) j["stance_height_servo"] = *b.stance_height_servo;
+  return j;
+}
+
+ControllerBlock controller_block_of(const RolloutOptions& rollout) {
+  const ControllerSettings& c = rollout.controller;
+  ControllerBlock b;
+  b.kt = rollout.gains.kt;
+  b.heading_gain = c.heading_gain;
+  b.feedforward_mended = c.mends.any();
+  b.compliance = rollout.compliance;
+  b.flat_stance_foot = c.flat_stance_foot;
+  b.extension_holds_swing_hip = c.extension_holds_swing_hip;
+  b.stance_height_servo = c.stance_height_servo;
+  return b;
+}
+
+void apply_controller_block(const ControllerBlock& b, RolloutOptions& rollout) {
+  ControllerSettings& c = rollout.controller;
+  c.mends = b.feedforward_mended.value_or(false) ? FeedforwardMends::all() : FeedforwardMends{};
+  if (b.kt) rollout.gains = TrackingGains::critically_damped(*b.kt);
+  if (b.heading_gain) c.heading_gain = *b.heading_gain;
+  if (b.compliance) rollout.compliance = *b.compliance;
+  c.flat_stance_foot = b.flat_stance_foot.value_or(c.flat_stance_foot);
+  c.extension_holds_swing_hip = b.extension_holds_swing_hip.value_or(c.extension_holds_swing_hip);
+  c.stance_height_servo = b.stance_height_servo.value_or(c.stance_height_servo);
+}
+
+}  // namespace kw

@@ -1,0 +1,54 @@
+// The controller a θ belongs to besides its ten gains (docs/walking.md): θ files carry it as
+// their "controller" block, parameter tables as the kt and heading_gain of their settings. A θ
+// tuned under Kt 400 means nothing under Kt 120, so the commands that load one apply its block.
+//
+// JSON (every field optional; absent: the setting's default):
+//   {"kt": 1/s² in [1, 1e4], "heading_gain": per rad in [0, 10], "feedforward_mended": bool,
+//    "compliance": [hip, knee, ankle kg m² in [0, 1e4], T s in [0.001, 10]],
+//    "compliance_swing_leg_only": bool, "compliance_touchdown_s": s in [0, 1],
+//    "flat_stance_foot": bool, "extension_holds_swing_hip": bool,
+//    "stance_height_servo": fraction in [0, 1]}
+#pragma once
+
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "core/json_fields.h"
+#include "rollout/rollout.h"
+
+namespace kw {
+
+struct ControllerBlock {
+  std::optional<double> kt = std::nullopt;  // tracking stiffness Kt, 1/s² (TrackingGains)
+  std::optional<double> heading_gain = std::nullopt;  // ControllerSettings::heading_gain
+  // FeedforwardMends::all() (true) or none (false, as absent)
+  std::optional<bool> feedforward_mended = std::nullopt;
+  // legs on the floor compliant (rollout/leg_compliance.h)
+  std::optional<LegComplianceSettings> compliance = std::nullopt;
+  // the stance and extension settings of ControllerSettings (docs/walking.md, "Loaded legs")
+  std::optional<bool> flat_stance_foot = std::nullopt;
+  std::optional<bool> extension_holds_swing_hip = std::nullopt;
+  std::optional<double> stance_height_servo = std::nullopt;
+};
+
+// Which fields a block's object may hold besides its own.
+enum class OtherFields {
+  kRefused,  // a θ file's block: any other field is a typo
+  kIgnored,  // a table's settings: the optimiser's settings stand beside the block's
+};
+
+// Reads the block from `object` (at `where`); throws InputError naming the field for a wrong
+// type, a value out of range or (kRefused) an unknown field.
+ControllerBlock controller_block_from_json(const nlohmann::json& object,
+                                           const json_fields::Where& where, OtherFields others);
+// kt and heading_gain always; the other settings only when on, so that θ files and tables of the
+// legacy controller stay byte for byte the same.
+nlohmann::json to_json(const ControllerBlock& block);
+
+// The block `rollout` runs under, every field as to_json() writes it.
+ControllerBlock controller_block_of(const RolloutOptions& rollout);
+// Each setting the block names onto `rollout`; the mends are all or none (absent: none).
+void apply_controller_block(const ControllerBlock& block, RolloutOptions& rollout);
+
+}  // namespace kw
