@@ -11,6 +11,9 @@
 #include "bvh/bvh_detail.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/line_reader.h"
+#include "core/number_list.h"
+#include "core/text_split.h"
 
 namespace kw {
 
@@ -31,76 +34,12 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
-std::string_view trim(std::string_view s) {
+// without BVH white space (also \v and \f) at either end
+std::string_view trim_space(std::string_view s) {
   while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
   return s;
 }
-
-// quotes a word for a message, cut short so a binary blob does not flood the terminal
-std::string quoted(std::string_view word) {
-  constexpr size_t kMaxShown = 40;
-  std::string shown(word.substr(0, kMaxShown));
-  if (word.size() > kMaxShown) shown += "...";
-  return "'" + shown + "'";
-}
-
-enum class NumberStatus { kOk, kNotANumber, kOutOfRange, kNotFinite };
-
-// a whole word as a double; accepts a leading '+' and a leading '.', which from_chars alone
-// does not (the former) or which older tools write (the latter, e.g. CMU's ".0083333")
-NumberStatus parse_double(std::string_view word, double& value) {
-  const char* begin = word.data();
-  const char* end = begin + word.size();
-  if (begin != end && *begin == '+') {
-    ++begin;
-    if (begin != end && (*begin == '+' || *begin == '-')) return NumberStatus::kNotANumber;
-  }
-  if (begin == end) return NumberStatus::kNotANumber;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) return NumberStatus::kOutOfRange;
-  if (ec != std::errc() || ptr != end) return NumberStatus::kNotANumber;
-  if (!std::isfinite(value)) return NumberStatus::kNotFinite;
-  return NumberStatus::kOk;
-}
-
-// splits a text into lines (LF, CRLF or a lone CR), counting them from 1
-class LineScanner {
- public:
-  explicit LineScanner(std::string_view text) : text_(text) {
-    // a UTF-8 byte-order mark is not part of the first keyword
-    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
-  }
-
-  bool next(std::string_view& line) {
-    if (pos_ >= text_.size()) return false;
-    size_t end = pos_;
-    while (end < text_.size() && text_[end] != '\n' && text_[end] != '\r') ++end;
-    line = text_.substr(pos_, end - pos_);
-    pos_ = end + 1;
-    // CRLF is one line ending
-    if (end < text_.size() && text_[end] == '\r' && pos_ < text_.size() && text_[pos_] == '\n') {
-      ++pos_;
-    }
-    ++line_;
-    return true;
-  }
-
-  // the next line with something on it, false at the end of the text
-  bool next_nonblank(std::string_view& line) {
-    while (next(line)) {
-      if (!trim(line).empty()) return true;
-    }
-    return false;
-  }
-
-  int line() const { return line_; }
-
- private:
-  std::string_view text_;
-  size_t pos_ = 0;
-  int line_ = 0;
-};
 
 struct Word {
   std::string_view text;
@@ -110,7 +49,7 @@ struct Word {
 // the hierarchy's words, line by line; braces are words of their own even when glued on
 class HierarchyLexer {
  public:
-  HierarchyLexer(LineScanner& scanner, const std::string& source)
+  HierarchyLexer(LineReader& scanner, const std::string& source)
       : scanner_(scanner), source_(source) {}
 
   bool peek(Word& word) {
@@ -165,7 +104,7 @@ class HierarchyLexer {
     return true;
   }
 
-  LineScanner& scanner_;
+  LineReader& scanner_;
   const std::string& source_;
   std::vector<std::string_view> words_;
   size_t next_ = 0;
@@ -177,7 +116,7 @@ class BvhParser {
       : source_(source),
         length_scale_(length_scale),
         up_axis_(up_axis),
-        scanner_(text),
+        scanner_(text, source_, ControlBytes::kAllowed),
         lexer_(scanner_, source_) {}
 
   BvhClip run() {
@@ -196,11 +135,11 @@ class BvhParser {
     Word word;
     if (!lexer_.take(word)) fail(0, "empty file (expected HIERARCHY)");
     if (!iequals(word.text, "HIERARCHY")) {
-      fail(word.line, "expected HIERARCHY at the start, got " + quoted(word.text));
+      fail(word.line, "expected HIERARCHY at the start, got " + quote_word(word.text));
     }
     expect_end_of_line("HIERARCHY");
     if (!lexer_.take(word)) fail(lexer_.line(), "file ends after HIERARCHY (expected ROOT)");
-    if (!iequals(word.text, "ROOT")) fail(word.line, "expected ROOT, got " + quoted(word.text));
+    if (!iequals(word.text, "ROOT")) fail(word.line, "expected ROOT, got " + quote_word(word.text));
     parse_joint(-1, 1, word.line);
 
     if (!lexer_.take(word)) fail(lexer_.line(), "file ends after the hierarchy (missing MOTION)");
@@ -209,7 +148,7 @@ class BvhParser {
     }
     if (word.text == "}") fail(word.line, "unbalanced braces: '}' with no open joint");
     if (!iequals(word.text, "MOTION")) {
-      fail(word.line, "expected MOTION after the hierarchy, got " + quoted(word.text));
+      fail(word.line, "expected MOTION after the hierarchy, got " + quote_word(word.text));
     }
     expect_end_of_line("MOTION");
   }
@@ -218,7 +157,7 @@ class BvhParser {
     const int line = lexer_.line();
     const std::vector<std::string_view> rest = lexer_.rest_of_line();
     if (!rest.empty()) {
-      fail(line, "unexpected " + quoted(rest.front()) + " after " + std::string(after));
+      fail(line, "unexpected " + quote_word(rest.front()) + " after " + std::string(after));
     }
   }
 
@@ -227,7 +166,7 @@ class BvhParser {
     if (!lexer_.take(word)) fail(lexer_.line(), "file ends before '{' of " + what);
     if (word.text != "{") {
       fail(word.line, "expected '{' after " + what + " (line " + std::to_string(open_line) +
-                          "), got " + quoted(word.text));
+                          "), got " + quote_word(word.text));
     }
   }
 
@@ -238,7 +177,7 @@ class BvhParser {
     if (brace_on_line) words.pop_back();
     std::string name;
     for (std::string_view word : words) {
-      if (word == "{" || word == "}") fail(line, "unexpected " + quoted(word) + " in a name");
+      if (word == "{" || word == "}") fail(line, "unexpected " + quote_word(word) + " in a name");
       if (!name.empty()) name += ' ';
       name += word;
     }
@@ -256,7 +195,7 @@ class BvhParser {
     for (int a = 0; a < 3; ++a) {
       offset[a] = read_number(words[a], line, "OFFSET of " + what);
       if (std::abs(offset[a]) > kMaxAbsOffset) {
-        fail(line, "absurd OFFSET " + quoted(words[a]) + " in " + what + " (|x| > 1e6)");
+        fail(line, "absurd OFFSET " + quote_word(words[a]) + " in " + what + " (|x| > 1e6)");
       }
     }
     return offset;
@@ -264,15 +203,15 @@ class BvhParser {
 
   double read_number(std::string_view word, int line, const std::string& what) {
     double value = 0;
-    switch (parse_double(word, value)) {
+    switch (parse_number(word, value)) {
       case NumberStatus::kOk:
         return value;
       case NumberStatus::kNotANumber:
-        fail(line, quoted(word) + " is not a number (" + what + ")");
+        fail(line, quote_word(word) + " is not a number (" + what + ")");
       case NumberStatus::kOutOfRange:
-        fail(line, quoted(word) + " is out of range (" + what + ")");
+        fail(line, quote_word(word) + " is out of range (" + what + ")");
       case NumberStatus::kNotFinite:
-        fail(line, quoted(word) + " is not finite (" + what + ")");
+        fail(line, quote_word(word) + " is not finite (" + what + ")");
     }
     fail(line, "unreadable number");
   }
@@ -285,7 +224,8 @@ class BvhParser {
     const auto [ptr, ec] =
         std::from_chars(words[0].data(), words[0].data() + words[0].size(), count);
     if (ec != std::errc() || ptr != words[0].data() + words[0].size()) {
-      fail(line, "CHANNELS count " + quoted(words[0]) + " of " + what + " is not a whole number");
+      fail(line,
+           "CHANNELS count " + quote_word(words[0]) + " of " + what + " is not a whole number");
     }
     if (count < 0 || count > 6) {
       fail(line, "CHANNELS count " + std::to_string(count) + " of " + what + " is not 0..6");
@@ -303,10 +243,10 @@ class BvhParser {
         if (iequals(words[i], channel_name(static_cast<BvhChannel>(c)))) found = c;
       }
       if (found < 0) {
-        fail(line, "unknown channel " + quoted(words[i]) + " in " + what +
+        fail(line, "unknown channel " + quote_word(words[i]) + " in " + what +
                        " (expected Xposition..Zposition, Xrotation..Zrotation)");
       }
-      if (seen[found]) fail(line, "channel " + quoted(words[i]) + " listed twice in " + what);
+      if (seen[found]) fail(line, "channel " + quote_word(words[i]) + " listed twice in " + what);
       seen[found] = true;
       channels.push_back(file_to_world(static_cast<BvhChannel>(found), up_axis_));
     }
@@ -317,7 +257,7 @@ class BvhParser {
   void parse_joint(int parent, int depth, int keyword_line) {
     bool brace_on_line = false;
     const std::string name = read_name(parent < 0 ? "ROOT" : "JOINT", keyword_line, brace_on_line);
-    const std::string what = "joint " + quoted(name);
+    const std::string what = "joint " + quote_word(name);
     if (static_cast<int>(clip_.joints.size()) >= kMaxJoints) {
       fail(keyword_line, "more than " + std::to_string(kMaxJoints) + " joints");
     }
@@ -326,7 +266,7 @@ class BvhParser {
     }
     const auto [first, inserted] = name_lines_.emplace(name, keyword_line);
     if (!inserted) {
-      fail(keyword_line, "duplicate joint name " + quoted(name) + " (first at line " +
+      fail(keyword_line, "duplicate joint name " + quote_word(name) + " (first at line " +
                              std::to_string(first->second) + ")");
     }
     const int index = static_cast<int>(clip_.joints.size());
@@ -360,10 +300,10 @@ class BvhParser {
       } else if (iequals(word.text, "End")) {
         parse_end_site(index, word.line);
       } else if (iequals(word.text, "MOTION") || iequals(word.text, "ROOT")) {
-        fail(word.line, quoted(word.text) + " inside " + what + " (opened at line " +
+        fail(word.line, quote_word(word.text) + " inside " + what + " (opened at line " +
                             std::to_string(keyword_line) + "): unbalanced braces, missing '}'");
       } else {
-        fail(word.line, "unexpected " + quoted(word.text) + " in " + what);
+        fail(word.line, "unexpected " + quote_word(word.text) + " in " + what);
       }
     }
     if (!has_offset) fail(keyword_line, what + " has no OFFSET");
@@ -373,11 +313,12 @@ class BvhParser {
   void parse_end_site(int joint, int keyword_line) {
     // no joint is added inside an End Site, so the reference stays valid
     BvhJoint& owner = clip_.joints[joint];
-    const std::string what = "the End Site of joint " + quoted(owner.name);
+    const std::string what = "the End Site of joint " + quote_word(owner.name);
     bool brace_on_line = false;
     const std::string site = read_name("End", keyword_line, brace_on_line);
     if (!iequals(site, "Site")) fail(keyword_line, "expected 'End Site', got 'End " + site + "'");
-    if (owner.has_end_site) fail(keyword_line, "second End Site in joint " + quoted(owner.name));
+    if (owner.has_end_site)
+      fail(keyword_line, "second End Site in joint " + quote_word(owner.name));
     if (!brace_on_line) expect_open_brace(what, keyword_line);
     bool has_offset = false;
     for (;;) {
@@ -388,7 +329,7 @@ class BvhParser {
       }
       if (word.text == "}") break;
       if (!iequals(word.text, "OFFSET")) {
-        fail(word.line, "unexpected " + quoted(word.text) + " in " + what + " (only OFFSET)");
+        fail(word.line, "unexpected " + quote_word(word.text) + " in " + what + " (only OFFSET)");
       }
       if (has_offset) fail(word.line, "second OFFSET in " + what);
       has_offset = true;
@@ -402,15 +343,15 @@ class BvhParser {
   // spacing, the colon required); false if the line is not that label
   static bool after_label(std::string_view line, std::initializer_list<std::string_view> label,
                           std::string_view& rest) {
-    line = trim(line);
+    line = trim_space(line);
     for (std::string_view part : label) {
       while (!line.empty() && is_space(line.front())) line.remove_prefix(1);
       if (line.size() < part.size() || !iequals(line.substr(0, part.size()), part)) return false;
       line.remove_prefix(part.size());
     }
-    line = trim(line);
+    line = trim_space(line);
     if (line.empty() || line.front() != ':') return false;
-    rest = trim(line.substr(1));
+    rest = trim_space(line.substr(1));
     return true;
   }
 
@@ -422,7 +363,7 @@ class BvhParser {
     if (!scanner_.next_nonblank(line)) fail(scanner_.line(), "file ends after MOTION (no Frames:)");
     const int frames_line = scanner_.line();
     if (!after_label(line, {"Frames"}, rest)) {
-      fail(frames_line, "expected 'Frames: <count>', got " + quoted(trim(line)));
+      fail(frames_line, "expected 'Frames: <count>', got " + quote_word(trim_space(line)));
     }
     long long frame_count = 0;
     {
@@ -431,10 +372,10 @@ class BvhParser {
       if (begin != end && *begin == '+') ++begin;
       const auto [ptr, ec] = std::from_chars(begin, end, frame_count);
       if (ec == std::errc::result_out_of_range) {
-        fail(frames_line, "frame count " + quoted(rest) + " does not fit");
+        fail(frames_line, "frame count " + quote_word(rest) + " does not fit");
       }
       if (ec != std::errc() || ptr != end || begin == end) {
-        fail(frames_line, "frame count " + quoted(rest) + " is not a whole number");
+        fail(frames_line, "frame count " + quote_word(rest) + " is not a whole number");
       }
     }
     if (frame_count < 0) fail(frames_line, "negative frame count " + std::to_string(frame_count));
@@ -454,12 +395,12 @@ class BvhParser {
     if (!scanner_.next_nonblank(line)) fail(scanner_.line(), "file ends before 'Frame Time:'");
     const int time_line = scanner_.line();
     if (!after_label(line, {"Frame", "Time"}, rest)) {
-      fail(time_line, "expected 'Frame Time: <seconds>', got " + quoted(trim(line)));
+      fail(time_line, "expected 'Frame Time: <seconds>', got " + quote_word(trim_space(line)));
     }
     const double frame_time = read_number(rest, time_line, "Frame Time");
-    if (frame_time <= 0) fail(time_line, "Frame Time " + quoted(rest) + " is not positive");
+    if (frame_time <= 0) fail(time_line, "Frame Time " + quote_word(rest) + " is not positive");
     if (frame_time < kMinFrameTime || frame_time > kMaxFrameTime) {
-      fail(time_line, "absurd Frame Time " + quoted(rest) + " (expected 1e-6..10 s)");
+      fail(time_line, "absurd Frame Time " + quote_word(rest) + " (expected 1e-6..10 s)");
     }
     clip_.frame_time = frame_time;
 
@@ -515,12 +456,12 @@ class BvhParser {
       if (count < expected) {
         const std::string_view word(p, word_end - p);
         double value = 0;
-        const NumberStatus status = parse_double(word, value);
+        const NumberStatus status = parse_number(word, value);
         if (status != NumberStatus::kOk || std::abs(value) > kMaxAbsValue) {
           const std::string where =
               "value " + std::to_string(count + 1) + " of frame " + std::to_string(frame + 1);
           if (status == NumberStatus::kOk)
-            fail(scanner_.line(), "absurd " + where + " " + quoted(word));
+            fail(scanner_.line(), "absurd " + where + " " + quote_word(word));
           read_number(word, scanner_.line(), where);  // throws with the reason
         }
         values.push_back(value * factor[count]);
@@ -539,7 +480,7 @@ class BvhParser {
   const std::string& source_;
   double length_scale_;
   char up_axis_;
-  LineScanner scanner_;
+  LineReader scanner_;
   HierarchyLexer lexer_;
   BvhClip clip_;
   std::unordered_map<std::string, int> name_lines_;  // joint name -> line it was declared on
@@ -566,7 +507,7 @@ BvhClip parse_bvh(const std::string& text, const std::string& source, const BvhU
   const char up_axis = normalized_up_axis(units.up_axis);
   if (up_axis == 0) {
     throw InputError(source, 0,
-                     "unsupported up axis " + quoted(std::string_view(&units.up_axis, 1)) +
+                     "unsupported up axis " + quote_word(std::string_view(&units.up_axis, 1)) +
                          " (expected 'y' or 'z')");
   }
   if (!std::isfinite(units.length_scale)) {

@@ -30,4 +30,11 @@ std::vector<std::string_view> split_fields(std::string_view line, char separator
   }
 }
 
+std::string quote_word(std::string_view word) {
+  constexpr size_t kMaxShown = 40;
+  std::string shown(word.substr(0, kMaxShown));
+  if (word.size() > kMaxShown) shown += "...";
+  return "'" + shown + "'";
+}
+
 }  // namespace kw

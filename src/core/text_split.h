@@ -2,6 +2,7 @@
 // ("trunk,arms", "0,0.1,0;0,-0.1,0"). Spaces and tabs around a field are not part of it.
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -13,5 +14,8 @@ std::string_view trim(std::string_view s);
 // fields separated by `separator`, each trimmed; empty fields are kept, so "1,2," has three and
 // "" has one (empty)
 std::vector<std::string_view> split_fields(std::string_view line, char separator);
+
+// a word for a message, quoted and cut short so a binary blob does not flood the terminal
+std::string quote_word(std::string_view word);
 
 }  // namespace kw

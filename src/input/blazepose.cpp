@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "input/performance_builder.h"
 #include "input/text_fields.h"
 
 namespace kw {
@@ -135,19 +136,14 @@ PersonFrame kinect_frame_from_blazepose(const BlazePoseLandmarks& landmarks, dou
 
 Performance parse_blazepose_jsonl(std::string_view text, const std::string& source,
                                   const BlazePoseOptions& options) {
-  Performance performance;
-  performance.format = "blazepose";
-  performance.source = source;
+  PerformanceBuilder performance("blazepose", source);
   LineReader lines(text, source);
   std::string_view line;
   double first_t = 0.0;
-  int not_increasing = 0;
   while (lines.next(line)) {
     if (trim(line).empty()) continue;
     const FieldParser parse(source, lines.line());
-    if (static_cast<int>(performance.frames.size()) == kMaxFrames) {
-      parse.fail("more than " + std::to_string(kMaxFrames) + " frames");
-    }
+    performance.check_room(parse);
     if (line.size() > kMaxLineBytes) {
       parse.fail("line of " + std::to_string(line.size()) + " bytes is too long for one frame");
     }
@@ -169,7 +165,7 @@ Performance parse_blazepose_jsonl(std::string_view text, const std::string& sour
     const auto list = object.find("landmarks");
     if (list == object.end()) parse.fail("missing \"landmarks\"");
     if (!list->is_array()) parse.fail("\"landmarks\" is not an array");
-    if (performance.frames.empty()) first_t = time;
+    if (performance.empty()) first_t = time;
     PersonFrame frame;
     if (list->empty()) {
       // the estimator saw nobody
@@ -201,19 +197,9 @@ Performance parse_blazepose_jsonl(std::string_view text, const std::string& sour
       }
       frame = kinect_frame_from_blazepose(landmarks, time - first_t, options);
     }
-    if (!performance.frames.empty() && frame.time_s <= performance.frames.back().time_s) {
-      ++not_increasing;
-    }
-    performance.frames.push_back(frame);
+    performance.add(frame);
   }
-  if (performance.frames.empty()) {
-    throw InputError(source, 0, text.empty() ? "empty file" : "no frames");
-  }
-  if (not_increasing > 0) {
-    performance.warnings.push_back(std::to_string(not_increasing) +
-                                   " frames with a time not after the previous one");
-  }
-  return performance;
+  return std::move(performance).finish(text);
 }
 
 Performance read_blazepose_jsonl(const std::string& path, const BlazePoseOptions& options) {

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "input/performance_builder.h"
 #include "input/text_fields.h"
 
 namespace kw {
@@ -20,9 +21,7 @@ const char* const kFieldNames[kFieldsPerJoint] = {"x", "y", "z", "qw", "qx", "qy
 }  // namespace
 
 Performance parse_keraal(std::string_view text, const std::string& source) {
-  Performance performance;
-  performance.format = "keraal";
-  performance.source = source;
+  PerformanceBuilder performance("keraal", source);
   LineReader lines(text, source);
   std::string_view line;
   while (lines.next(line)) {
@@ -33,11 +32,9 @@ Performance parse_keraal(std::string_view text, const std::string& source) {
       parse.fail("has " + std::to_string(words.size()) + " values, expected " +
                  std::to_string(kValueCount) + " (25 x (x, y, z, qw, qx, qy, qz))");
     }
-    if (static_cast<int>(performance.frames.size()) == kMaxFrames) {
-      parse.fail("more than " + std::to_string(kMaxFrames) + " frames");
-    }
+    performance.check_room(parse);
     PersonFrame frame;
-    frame.time_s = static_cast<double>(performance.frames.size()) / kKeraalRateHz;
+    frame.time_s = static_cast<double>(performance.size()) / kKeraalRateHz;
     frame.has_orientations = true;
     for (int j = 0; j < kJointCount; ++j) {
       const std::string joint(joint_name(j));
@@ -50,21 +47,11 @@ Performance parse_keraal(std::string_view text, const std::string& source) {
       frame.positions[j] = Vec3(v[0], v[1], v[2]);
       frame.tracking[j] =
           frame.positions[j].isZero(0.0) ? TrackingState::kNotTracked : TrackingState::kTracked;
-      const Quat q(v[3], v[4], v[5], v[6]);
-      const double norm = q.norm();
-      if (norm < kZeroQuaternionNorm) continue;  // a leaf joint: no orientation (identity)
-      if (std::abs(norm - 1.0) > kUnitQuaternionTolerance) {
-        parse.fail(joint + " orientation is not a unit quaternion (norm " + format_double(norm) +
-                   ")");
-      }
-      frame.orientations[j] = q.normalized();
+      frame.orientations[j] = parse.orientation(Quat(v[3], v[4], v[5], v[6]), joint);
     }
-    performance.frames.push_back(frame);
+    performance.add(frame);
   }
-  if (performance.frames.empty()) {
-    throw InputError(source, 0, text.empty() ? "empty file" : "no frames");
-  }
-  return performance;
+  return std::move(performance).finish(text);
 }
 
 Performance read_keraal(const std::string& path) {

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "input/performance_builder.h"
 #include "input/text_fields.h"
 
 namespace kw {
@@ -33,13 +34,10 @@ bool is_empty_body(const PersonFrame& frame) {
 }  // namespace
 
 Performance parse_kinect_csv(std::string_view text, const std::string& source) {
-  Performance performance;
-  performance.format = "kinect-csv";
-  performance.source = source;
+  PerformanceBuilder performance("kinect-csv", source);
   LineReader lines(text, source);
   std::string_view line;
   std::int64_t first_ticks = 0;
-  int not_increasing = 0;
   while (lines.next(line)) {
     if (trim(line).empty()) continue;
     const FieldParser parse(source, lines.line());
@@ -50,12 +48,10 @@ Performance parse_kinect_csv(std::string_view text, const std::string& source) {
       parse.fail("has " + std::to_string(fields.size()) + " values, expected " +
                  std::to_string(kValueCount) + " (timestamp and 25 x (x, y, z, state))");
     }
-    if (static_cast<int>(performance.frames.size()) == kMaxFrames) {
-      parse.fail("more than " + std::to_string(kMaxFrames) + " frames");
-    }
+    performance.check_room(parse);
     const std::int64_t ticks = parse.integer(fields[0], 0, kMaxTicks, "timestamp in 100 ns ticks");
     PersonFrame frame;
-    if (performance.frames.empty()) first_ticks = ticks;
+    if (performance.empty()) first_ticks = ticks;
     frame.time_s = static_cast<double>(ticks - first_ticks) / kKinectTicksPerSecond;
     for (int j = 0; j < kJointCount; ++j) {
       const std::string joint(joint_name(j));
@@ -68,19 +64,9 @@ Performance parse_kinect_csv(std::string_view text, const std::string& source) {
           static_cast<TrackingState>(parse.integer(fields[first + 3], 0, 2, joint + " state"));
     }
     frame.body_present = !is_empty_body(frame);
-    if (!performance.frames.empty() && frame.time_s <= performance.frames.back().time_s) {
-      ++not_increasing;
-    }
-    performance.frames.push_back(frame);
+    performance.add(frame);
   }
-  if (performance.frames.empty()) {
-    throw InputError(source, 0, text.empty() ? "empty file" : "no frames");
-  }
-  if (not_increasing > 0) {
-    performance.warnings.push_back(std::to_string(not_increasing) +
-                                   " frames with a timestamp not after the previous one");
-  }
-  return performance;
+  return std::move(performance).finish(text, "timestamp");
 }
 
 Performance read_kinect_csv(const std::string& path) {

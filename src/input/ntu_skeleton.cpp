@@ -141,13 +141,7 @@ class NtuParser {
       const Quat q(parse.number(v[7], joint + " orientW"), parse.number(v[8], joint + " orientX"),
                    parse.number(v[9], joint + " orientY"), parse.number(v[10], joint + " orientZ"));
       frame.tracking[j] = static_cast<TrackingState>(parse.integer(v[11], 0, 2, joint + " state"));
-      const double norm = q.norm();
-      if (norm < kZeroQuaternionNorm) continue;  // a leaf joint: no orientation (identity)
-      if (std::abs(norm - 1.0) > kUnitQuaternionTolerance) {
-        parse.fail(joint + " orientation is not a unit quaternion (norm " + format_double(norm) +
-                   ")");
-      }
-      frame.orientations[j] = q.normalized();
+      frame.orientations[j] = parse.orientation(q, joint);
     }
   }
 

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "input/performance_builder.h"
 #include "input/text_fields.h"
 
 namespace kw {
@@ -77,9 +78,7 @@ void write_recording(const std::string& path, const std::vector<PersonFrame>& fr
 }
 
 Performance parse_recording(std::string_view text, const std::string& source) {
-  Performance performance;
-  performance.format = "rec";
-  performance.source = source;
+  PerformanceBuilder performance("rec", source);
   LineReader lines(text, source);
   std::string_view line;
   if (!lines.next_nonblank(line)) throw InputError(source, 0, "empty file");
@@ -100,14 +99,11 @@ Performance parse_recording(std::string_view text, const std::string& source) {
                  " (this program reads version " + std::to_string(kRecordingVersion) + ")");
     }
   }
-  int not_increasing = 0;
   while (lines.next(line)) {
     const std::string_view content = trim(line);
     if (content.empty() || content.front() == '#') continue;
     const FieldParser parse(source, lines.line());
-    if (static_cast<int>(performance.frames.size()) == kMaxFrames) {
-      parse.fail("more than " + std::to_string(kMaxFrames) + " frames");
-    }
+    performance.check_room(parse);
     const std::vector<std::string_view> v = split_words(content);
     if (static_cast<int>(v.size()) < kFrameFields) {
       parse.fail("has " + std::to_string(v.size()) + " values, expected at least " +
@@ -152,17 +148,10 @@ Performance parse_recording(std::string_view text, const std::string& source) {
         }
       }
     }
-    if (!performance.frames.empty() && frame.time_s <= performance.frames.back().time_s) {
-      ++not_increasing;
-    }
-    performance.frames.push_back(frame);
+    performance.add(frame);
   }
-  if (performance.frames.empty()) throw InputError(source, 0, "no frames");
-  if (not_increasing > 0) {
-    performance.warnings.push_back(std::to_string(not_increasing) +
-                                   " frames with a time not after the previous one");
-  }
-  return performance;
+  // the header was there, so the text is not empty: "no frames"
+  return std::move(performance).finish(text);
 }
 
 Performance read_recording(const std::string& path) {

@@ -2,9 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.h"
+#include "core/number_list.h"
 
 namespace kw::input_detail {
 
@@ -14,62 +14,7 @@ bool is_space(char c) {
   return c == ' ' || c == '\t';
 }
 
-enum class NumberStatus { kOk, kNotANumber, kOutOfRange };
-
-// a whole word as a double; from_chars does not take a leading '+'
-NumberStatus parse_double(std::string_view word, double& value) {
-  const char* begin = word.data();
-  const char* end = begin + word.size();
-  if (begin != end && *begin == '+') {
-    ++begin;
-    if (begin != end && (*begin == '+' || *begin == '-')) return NumberStatus::kNotANumber;
-  }
-  if (begin == end) return NumberStatus::kNotANumber;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) return NumberStatus::kOutOfRange;
-  if (ec != std::errc() || ptr != end) return NumberStatus::kNotANumber;
-  return NumberStatus::kOk;
-}
-
 }  // namespace
-
-LineReader::LineReader(std::string_view text, const std::string& source)
-    : text_(text), source_(source) {
-  // a UTF-8 byte-order mark is not part of the first field
-  if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
-}
-
-bool LineReader::next(std::string_view& line) {
-  if (pos_ >= text_.size()) return false;
-  size_t end = pos_;
-  while (end < text_.size() && text_[end] != '\n' && text_[end] != '\r') ++end;
-  line = text_.substr(pos_, end - pos_);
-  pos_ = end + 1;
-  // CRLF is one line ending
-  if (end < text_.size() && text_[end] == '\r' && pos_ < text_.size() && text_[pos_] == '\n') {
-    ++pos_;
-  }
-  ++line_;
-  // control bytes other than tab: not a text file
-  for (size_t i = 0; i < line.size(); ++i) {
-    const auto byte = static_cast<unsigned char>(line[i]);
-    if ((byte < 0x20 && byte != '\t') || byte == 0x7f) {
-      char shown[8];
-      std::snprintf(shown, sizeof shown, "0x%02x", byte);
-      throw InputError(source_, line_,
-                       std::string("binary data (byte ") + shown + " at column " +
-                           std::to_string(i + 1) + "): not a text file");
-    }
-  }
-  return true;
-}
-
-bool LineReader::next_nonblank(std::string_view& line) {
-  while (next(line)) {
-    if (!trim(line).empty()) return true;
-  }
-  return false;
-}
 
 std::vector<std::string_view> split_words(std::string_view line) {
   std::vector<std::string_view> words;
@@ -87,13 +32,6 @@ std::vector<std::string_view> split_words(std::string_view line) {
   return words;
 }
 
-std::string quote_word(std::string_view word) {
-  constexpr size_t kMaxShown = 40;
-  std::string shown(word.substr(0, kMaxShown));
-  if (word.size() > kMaxShown) shown += "...";
-  return "'" + shown + "'";
-}
-
 std::string format_double(double value) {
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
@@ -106,8 +44,9 @@ void FieldParser::fail(const std::string& problem) const {
 
 double FieldParser::any_number(std::string_view word, const std::string& what) const {
   double value = 0.0;
-  switch (parse_double(word, value)) {
+  switch (parse_number(word, value)) {
     case NumberStatus::kOk:
+    case NumberStatus::kNotFinite:
       return value;
     case NumberStatus::kOutOfRange:
       fail(quote_word(word) + " is out of range (" + what + ")");
@@ -163,6 +102,15 @@ std::uint64_t FieldParser::unsigned_integer(std::string_view word, const std::st
     fail(quote_word(word) + " is not an unsigned integer (" + what + ")");
   }
   return value;
+}
+
+Quat FieldParser::orientation(const Quat& q, const std::string& joint) const {
+  const double norm = q.norm();
+  if (norm < kZeroQuaternionNorm) return Quat::Identity();
+  if (std::abs(norm - 1.0) > kUnitQuaternionTolerance) {
+    fail(joint + " orientation is not a unit quaternion (norm " + format_double(norm) + ")");
+  }
+  return q.normalized();
 }
 
 }  // namespace kw::input_detail

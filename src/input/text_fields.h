@@ -1,4 +1,4 @@
-// Internals shared by the text readers of the input layer: line splitting, number fields with
+// Internals shared by the text readers of the input layer: number fields with
 // errors that name the file, line and field, and the limits beyond which an input is refused.
 // Not part of the module's public interface.
 #pragma once
@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/conventions.h"
+#include "core/line_reader.h"
 #include "core/text_split.h"
 
 namespace kw::input_detail {
@@ -20,34 +22,16 @@ inline constexpr double kMaxAbsTime = 1e9;                  // s (~32 years)
 inline constexpr double kUnitQuaternionTolerance = 1e-3;    // |1 - |q|| beyond this: not unit
 inline constexpr double kZeroQuaternionNorm = 1e-6;         // below: "no orientation" (leaf)
 
-// splits a text into lines (LF, CRLF or a lone CR), counting them from 1; refuses control bytes
-// (a binary file) with an error naming the line
-class LineReader {
- public:
-  LineReader(std::string_view text, const std::string& source);
+// the one line reader (core/line_reader.h), refusing control bytes (a binary file) with an
+// error naming the line
+using kw::LineReader;
 
-  // the next line (without its ending); false at the end of the text
-  bool next(std::string_view& line);
-  // the next line with something other than spaces on it
-  bool next_nonblank(std::string_view& line);
-  int line() const { return line_; }
-  bool at_end() const { return pos_ >= text_.size(); }
-
- private:
-  std::string_view text_;
-  const std::string& source_;
-  size_t pos_ = 0;
-  int line_ = 0;
-};
-
-// trim and split_fields (core/text_split.h), as the readers have always called them
+// trim, split_fields and quote_word (core/text_split.h), as the readers have always called them
+using kw::quote_word;
 using kw::split_fields;
 using kw::trim;
 // words separated by spaces or tabs
 std::vector<std::string_view> split_words(std::string_view line);
-
-// a word for a message, quoted and cut short so a binary blob does not flood the terminal
-std::string quote_word(std::string_view word);
 
 // the shortest decimal form that reads back to the same double (std::to_chars)
 std::string format_double(double value);
@@ -71,6 +55,10 @@ class FieldParser {
                        const std::string& what) const;
   // an unsigned integer of any size up to 2^64 - 1 (e.g. a Kinect body ID)
   std::uint64_t unsigned_integer(std::string_view word, const std::string& what) const;
+  // a joint's orientation as a sensor gives it: the identity for a leaf joint (|q| below
+  // kZeroQuaternionNorm: none), else q normalised; refuses a norm off 1 by more than
+  // kUnitQuaternionTolerance
+  Quat orientation(const Quat& q, const std::string& joint) const;
 
  private:
   const std::string& source_;

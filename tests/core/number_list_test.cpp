@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace kw {
@@ -32,6 +34,26 @@ TEST(NumberList, TakesSpacesAroundNumbersButNotAnEmptyField) {
   EXPECT_THROW(parse_number_list("1,2,", 3, "--P", "x,y,z"), InputError);
   EXPECT_THROW(parse_number_list("1,,3", 3, "--P", "x,y,z"), InputError);
   EXPECT_THROW(parse_number_list("", 3, "--P", "x,y,z"), InputError);
+}
+
+TEST(ParseNumber, ReadsWholeWordsAndSaysWhyNot) {
+  double v = 0;
+  EXPECT_EQ(parse_number("+1.5", v), NumberStatus::kOk);
+  EXPECT_EQ(v, 1.5);
+  EXPECT_EQ(parse_number(".0083333", v), NumberStatus::kOk);
+  EXPECT_EQ(v, 0.0083333);
+  EXPECT_EQ(parse_number("-2e-3", v), NumberStatus::kOk);
+  EXPECT_EQ(v, -2e-3);
+  EXPECT_EQ(parse_number("inf", v), NumberStatus::kNotFinite);
+  EXPECT_TRUE(std::isinf(v));
+  EXPECT_EQ(parse_number("nan", v), NumberStatus::kNotFinite);
+  EXPECT_EQ(parse_number("1e999", v), NumberStatus::kOutOfRange);
+  EXPECT_EQ(parse_number("", v), NumberStatus::kNotANumber);
+  EXPECT_EQ(parse_number("+", v), NumberStatus::kNotANumber);
+  EXPECT_EQ(parse_number("+-1", v), NumberStatus::kNotANumber);
+  EXPECT_EQ(parse_number("1.5x", v), NumberStatus::kNotANumber);
+  EXPECT_EQ(parse_number(" 1", v), NumberStatus::kNotANumber);
+  EXPECT_EQ(parse_number("0x10", v), NumberStatus::kNotANumber);
 }
 
 }  // namespace
