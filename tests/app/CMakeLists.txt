@@ -74,6 +74,17 @@ add_test(NAME cli.tune_also_references COMMAND kinectwalker tune --also "0,-0.00
          --threads 2 --half-seconds 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
 set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION
   "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"references\":3")
+set_tests_properties(cli.tune_also_references PROPERTIES FIXTURES_SETUP tuned_theta)
+# what tune writes is a kw-theta version 2 file that walk reads back, with its controller
+add_test(NAME cli.walk_reads_what_tune_wrote COMMAND kinectwalker walk --seconds 0.5 --json
+         --theta ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
+set_tests_properties(cli.walk_reads_what_tune_wrote PROPERTIES FIXTURES_REQUIRED tuned_theta
+  PASS_REGULAR_EXPRESSION "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}")
+# the command line's controller settings are checked where they come in
+add_test(NAME cli.walk_kt_must_be_positive COMMAND kinectwalker walk --seconds 0.5 --kt 0)
+set_tests_properties(cli.walk_kt_must_be_positive PROPERTIES PASS_REGULAR_EXPRESSION "--kt: must be positive")
+add_test(NAME cli.walk_negative_heading_gain_is_refused COMMAND kinectwalker walk --seconds 0.5 --heading-gain -1)
+set_tests_properties(cli.walk_negative_heading_gain_is_refused PROPERTIES PASS_REGULAR_EXPRESSION "--heading-gain: must not be negative")
 add_test(NAME cli.play_bad_file_is_an_error COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/tests/data/broken/nan_value.bvh --fast)
 set_tests_properties(cli.play_bad_file_is_an_error PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.convert_csv_to_rec COMMAND kinectwalker convert ${PROJECT_SOURCE_DIR}/data/performances/squat.csv ${CMAKE_CURRENT_BINARY_DIR}/squat.rec)
