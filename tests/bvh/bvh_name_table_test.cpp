@@ -39,7 +39,7 @@ TEST(BvhNameTable, RefusesWhatItDoesNotUnderstand) {
   EXPECT_NE(refusal(R"({"format": "kinectwalker-bvh-map", "version": 1})").find("joints"),
             std::string::npos);
   EXPECT_NE(refusal(R"({"format": "kinectwalker-bvh-map", "version": 1, "joints": {}, "x": 1})")
-                .find("unknown field \"x\""),
+                .find("unknown field 'x'"),
             std::string::npos);
   EXPECT_NE(refusal(R"({"format": "kinectwalker-bvh-map", "version": 1,
                         "joints": {"tail": "Tail"}})")
