@@ -16,7 +16,7 @@ add_executable(kw_fuzz_seeds make_fuzz_seeds.cpp)
 target_link_libraries(kw_fuzz_seeds PRIVATE kw_fuzz_harness)
 
 set(KW_FUZZ_TARGETS bvh kinect_csv keraal ntu blazepose recording param_table checkpoint
-    client_message)
+    theta_file client_message)
 set(KW_FUZZ_CORPUS ${CMAKE_BINARY_DIR}/fuzz-seeds)
 # how many inputs each target runs under ctest (./kw test): a short, fixed smoke run
 set(KW_FUZZ_TEST_RUNS 2000 CACHE STRING "inputs per fuzz target in the ctest run")

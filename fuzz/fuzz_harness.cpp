@@ -7,6 +7,7 @@
 #include "bvh/bvh.h"
 #include "bvh/bvh_import.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "input/blazepose.h"
 #include "input/keraal.h"
 #include "input/kinect_csv.h"
@@ -15,8 +16,8 @@
 #include "net/client_message.h"
 #include "optimize/grid_optimizer.h"
 #include "params/content_hash.h"
-#include "core/json_fields.h"
 #include "params/param_table.h"
+#include "params/theta_file.h"
 
 namespace kw::fuzz {
 namespace {
@@ -148,6 +149,17 @@ void fuzz_checkpoint(std::string_view bytes) {
   });
 }
 
+void fuzz_theta_file(std::string_view bytes) {
+  refused_or_accepted([&] {
+    const ThetaFile f =
+        theta_file_from_json(json_fields::parse(std::string(bytes), "fuzz.json"), "fuzz.json");
+    // a θ file read writes back as version 2 and reads back the same
+    const nlohmann::json written = to_json(f);
+    if (to_json(theta_file_from_json(written, "fuzz-again.json")) != written)
+      broken_promise("theta_file: does not read back the same");
+  });
+}
+
 void fuzz_client_message(std::string_view bytes) {
   refused_or_accepted([&] {
     const ClientMessage m = parse_client_message(bytes);
@@ -165,6 +177,7 @@ const std::vector<Target>& targets() {
       {"recording", fuzz_recording},
       {"param_table", fuzz_param_table},
       {"checkpoint", fuzz_checkpoint},
+      {"theta_file", fuzz_theta_file},
       {"client_message", fuzz_client_message},
   };
   return all;

@@ -27,6 +27,7 @@ void fuzz_blazepose(std::string_view bytes);
 void fuzz_recording(std::string_view bytes);
 void fuzz_param_table(std::string_view bytes);
 void fuzz_checkpoint(std::string_view bytes);
+void fuzz_theta_file(std::string_view bytes);
 void fuzz_client_message(std::string_view bytes);
 
 struct Target {

@@ -35,7 +35,7 @@ add_bvh_head() {
 }
 
 reg="$root/tests/data/fuzz_regressions"
-for t in bvh kinect_csv keraal ntu blazepose recording param_table checkpoint client_message; do
+for t in bvh kinect_csv keraal ntu blazepose recording param_table checkpoint theta_file client_message; do
   mkdir -p "$out/$t"
   [ -d "$reg/$t" ] && cp "$reg/$t"/* "$out/$t/" 2>/dev/null || true
 done
@@ -58,3 +58,5 @@ add blazepose "$root/tests/data/input/blazepose_standing.jsonl" "$broken"/blazep
 add recording "$broken"/rec_*
 
 add param_table "$root"/data/params/*.json
+
+add theta_file "$root"/data/theta/*.json

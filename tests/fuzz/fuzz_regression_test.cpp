@@ -66,7 +66,7 @@ TEST(FuzzRegressions, EveryReaderHasATarget) {
   for (const fuzz::Target& t : fuzz::targets()) names.insert(t.name);
   EXPECT_EQ(names,
             (std::set<std::string>{"bvh", "kinect_csv", "keraal", "ntu", "blazepose", "recording",
-                                   "param_table", "checkpoint", "client_message"}));
+                                   "param_table", "checkpoint", "theta_file", "client_message"}));
 }
 
 }  // namespace
