@@ -23,6 +23,7 @@
 #include "live/play_report.h"
 #include "live/recording_catalog.h"
 #include "motion/retarget.h"
+#include "params/theta_file.h"
 #include "performer/performance_script.h"
 
 namespace kw::app {
@@ -99,7 +100,7 @@ void print_result(const PlayArgs& a, const PlayController& c, const PlayLoop& lo
                       : a.theta.empty()       ? "baseline"
                                               : "theta:" + a.theta;
   if (c.table) out["table"] = a.params;
-  out["controller_settings"] = controller_json(c.options.rollout);
+  out["controller_settings"] = to_json(controller_block_of(c.options.rollout));
   out["copy"] = a.copy;
   if (loop.world().rules) out["seed"] = a.seed;
   const PlayStats& s = loop.world().session->stats();
@@ -119,12 +120,12 @@ PlayController make_play_controller(const PlayArgs& a, const Skeleton& skeleton)
     // the θ with the controller settings it was tuned under
     const ThetaFile file = read_theta_file(a.theta);
     c.theta = ThetaSource(file.theta);
-    apply_controller(file.controller, 0.0, -1.0, c.options.rollout);
+    apply_controller_block(file.controller, c.options.rollout);
   }
   if (!a.params.empty()) {
     // the table with the controller it was optimised under
     c.table = std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton));
-    apply_controller(table_controller(*c.table, a.params), 0.0, -1.0, c.options.rollout);
+    apply_controller_block(c.table->controller, c.options.rollout);
     c.theta = ThetaSource(c.table);
   }
   c.options.copy = parse_copy(a.copy);

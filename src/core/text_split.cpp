@@ -39,4 +39,11 @@ std::string join_fields(const std::vector<std::string>& fields, std::string_view
   return out;
 }
 
+std::string quote_word(std::string_view word) {
+  constexpr size_t kMaxShown = 40;
+  std::string shown(word.substr(0, kMaxShown));
+  if (word.size() > kMaxShown) shown += "...";
+  return "'" + shown + "'";
+}
+
 }  // namespace kw

@@ -18,4 +18,7 @@ std::vector<std::string_view> split_fields(std::string_view line, char separator
 // the fields one after another with `separator` between them ("stand, wave"); "" for none
 std::string join_fields(const std::vector<std::string>& fields, std::string_view separator);
 
+// a word for a message, quoted and cut short so a binary blob does not flood the terminal
+std::string quote_word(std::string_view word);
+
 }  // namespace kw
