@@ -30,6 +30,8 @@ configs+=(
   "data/theta/trailing_leg_heel_rise.json|"
   "data/theta/robust_trailing_leg.json|--reference data/base_walk_plausible.bvh"
   "data/theta/plausible_trailing_leg.json|--reference data/base_walk_plausible.bvh"
+  "data/theta/trailing_leg_heel_rise.json|--compliance 0.5,0.5,0.5,0.05,swing,before:0.01"
+  "data/theta/landing_leg_yields.json|"
 )
 for c in "${configs[@]}"; do
   theta=${c%%|*}

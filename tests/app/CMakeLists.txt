@@ -168,5 +168,9 @@ add_test(NAME cli.shipped_trailing_leg_theta_carries_its_compliance
   COMMAND kinectwalker walk --theta ${PROJECT_SOURCE_DIR}/data/theta/robust_trailing_leg.json --seconds 1 --json)
 set_tests_properties(cli.shipped_trailing_leg_theta_carries_its_compliance PROPERTIES
   PASS_REGULAR_EXPRESSION "\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_swing_leg_only\":true")
+add_test(NAME cli.shipped_landing_leg_theta_yields_before_touchdown
+  COMMAND kinectwalker walk --theta ${PROJECT_SOURCE_DIR}/data/theta/landing_leg_yields.json --seconds 1 --json)
+set_tests_properties(cli.shipped_landing_leg_theta_yields_before_touchdown PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"compliance_before_touchdown_m\":0\.01,\"compliance_swing_leg_only\":true")
 add_test(NAME cli.bad_compliance_is_an_error COMMAND kinectwalker walk --compliance 1,-2,3 --seconds 1)
 set_tests_properties(cli.bad_compliance_is_an_error PROPERTIES WILL_FAIL TRUE)

@@ -39,6 +39,7 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
                   {"compliance", {0.5, 0.5, 0.5, 0.05}},
                   {"compliance_swing_leg_only", true},
                   {"compliance_touchdown_s", 0.05},
+                  {"compliance_before_touchdown_m", 0.01},
                   {"flat_stance_foot", true},
                   {"extension_holds_swing_hip", true},
                   {"stance_height_servo", 0.5}};
@@ -52,6 +53,7 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
   EXPECT_TRUE(rollout.controller.mends.any());
   EXPECT_EQ(rollout.compliance.knee, 0.5);
   EXPECT_EQ(rollout.compliance.touchdown_s, 0.05);
+  EXPECT_EQ(rollout.compliance.before_touchdown_m, 0.01);
   EXPECT_TRUE(rollout.controller.flat_stance_foot);
   EXPECT_TRUE(rollout.controller.extension_holds_swing_hip);
   EXPECT_EQ(rollout.controller.stance_height_servo, 0.5);
@@ -77,6 +79,8 @@ TEST(ControllerBlock, RefusesBadSettingsNamingTheField) {
               HasSubstr("controller.compliance: expected 4 elements, got 3"));
   EXPECT_THAT(error_of({{"compliance", {1, -2, 3, 0.05}}}),
               HasSubstr("controller.compliance[1]: -2 is outside"));
+  EXPECT_THAT(error_of({{"compliance", {1, 1, 1, 0.05}}, {"compliance_before_touchdown_m", 0.5}}),
+              HasSubstr("compliance_before_touchdown_m: 0.5 is outside"));
   EXPECT_THAT(error_of({{"stance_height_servo", 2}}),
               HasSubstr("stance_height_servo: 2 is outside"));
   EXPECT_THAT(error_of({{"Kt", 400}}), HasSubstr("controller: unknown field 'Kt'"));
