@@ -22,6 +22,19 @@ World& world() {
   return w;
 }
 
+// One physics step's knee inertias (left, right) of `c` with the character at `pose` at time t,
+// `swing` the swinging leg; the step then applies zero torques
+std::pair<double, double> knee_inertias(LegCompliance& c, Simulation& sim, const Pose& pose,
+                                        double t, int swing) {
+  sim.reset(pose);
+  sim.data()->time = t;
+  mj_forward(sim.model(), sim.data());
+  const JointCompliance& j = c.before_step(sim, swing);
+  c.after_step(Eigen::VectorXd::Zero(sim.model()->nv), sim.timestep());
+  const BodyMap& map = sim.body_map();
+  return {j.inertia[map.dof_adr[kShinL]], j.inertia[map.dof_adr[kShinR]]};
+}
+
 TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
   const LegComplianceSettings s = parse_leg_compliance("2,3,4");
   EXPECT_EQ(s.hip, 2.0);
@@ -105,16 +118,8 @@ TEST(LegCompliance, TheStanceLegYieldsOnlyJustAfterItsTouchdown) {
   s.swing_leg_only = true;
   s.touchdown_s = 0.05;
   LegCompliance c(sim, s);
-  const BodyMap& map = sim.body_map();
-  const Eigen::VectorXd torques = Eigen::VectorXd::Zero(sim.model()->nv);
-  const auto knees = [&](double t, const Pose& pose) {
-    sim.reset(pose);
-    sim.data()->time = t;
-    mj_forward(sim.model(), sim.data());
-    const JointCompliance& j = c.before_step(sim, 1);  // the right leg swings
-    c.after_step(torques, sim.timestep());
-    return std::pair(j.inertia[map.dof_adr[kShinL]], j.inertia[map.dof_adr[kShinR]]);
-  };
+  // the right leg swings
+  const auto knees = [&](double t, const Pose& pose) { return knee_inertias(c, sim, pose, t, 1); };
   knees(0.0, standing);  // the first step: no torque history, all prescribed
   // both feet on the floor since the start: no touchdown seen, the stance knee prescribed
   EXPECT_EQ(knees(0.1, standing), std::pair(0.0, 2.0));
@@ -135,14 +140,8 @@ TEST(LegCompliance, TheSwingLegYieldsJustBeforeItsTouchdown) {
   s.swing_leg_only = true;
   s.before_touchdown_m = 0.01;
   LegCompliance c(sim, s);
-  const BodyMap& map = sim.body_map();
-  const Eigen::VectorXd torques = Eigen::VectorXd::Zero(sim.model()->nv);
   const auto knees = [&](double lift, int swing) {
-    sim.reset(Pose::rest(world().sk, Vec3(0, 0, stand + lift)));
-    mj_forward(sim.model(), sim.data());
-    const JointCompliance& j = c.before_step(sim, swing);
-    c.after_step(torques, sim.timestep());
-    return std::pair(j.inertia[map.dof_adr[kShinL]], j.inertia[map.dof_adr[kShinR]]);
+    return knee_inertias(c, sim, Pose::rest(world().sk, Vec3(0, 0, stand + lift)), 0.0, swing);
   };
   knees(0.0, 1);  // the first step: no torque history, all prescribed
   EXPECT_EQ(knees(0.005, 1), std::pair(0.0, 2.0));  // 5 mm up: the right leg, which swings
@@ -150,10 +149,9 @@ TEST(LegCompliance, TheSwingLegYieldsJustBeforeItsTouchdown) {
   EXPECT_EQ(knees(0.02, 1), std::pair(0.0, 0.0));  // 2 cm up: in the air
   s.before_touchdown_m = 0.0;
   LegCompliance off(sim, s);
-  off.after_step(torques, sim.timestep());
-  sim.reset(Pose::rest(world().sk, Vec3(0, 0, stand + 0.005)));
-  mj_forward(sim.model(), sim.data());
-  EXPECT_EQ(off.before_step(sim, 1).inertia.sum(), 0.0);
+  const Pose low = Pose::rest(world().sk, Vec3(0, 0, stand + 0.005));
+  knee_inertias(off, sim, low, 0.0, 1);
+  EXPECT_EQ(knee_inertias(off, sim, low, 0.0, 1), std::pair(0.0, 0.0));
 }
 
 TEST(LegCompliance, TheSlowTorqueLowPassesTheAppliedOne) {
