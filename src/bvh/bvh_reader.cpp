@@ -79,28 +79,11 @@ class HierarchyLexer {
   bool load_line() {
     std::string_view line;
     if (!scanner_.next(line)) return false;
-    words_.clear();
     next_ = 0;
-    size_t i = 0;
-    while (i < line.size()) {
-      if (is_space(line[i])) {
-        ++i;
-        continue;
-      }
-      size_t end = i + 1;
-      if (line[i] != '{' && line[i] != '}') {
-        while (end < line.size() && !is_space(line[end]) && line[end] != '{' && line[end] != '}') {
-          ++end;
-        }
-      }
-      if (static_cast<int>(words_.size()) == kMaxWordsPerHierarchyLine) {
-        throw InputError(source_, scanner_.line(),
-                         "more than " + std::to_string(kMaxWordsPerHierarchyLine) +
-                             " words on one hierarchy line");
-      }
-      words_.push_back(line.substr(i, end - i));
-      i = end;
-    }
+    if (!split_words(line, words_, "{}", kMaxWordsPerHierarchyLine))
+      throw InputError(source_, scanner_.line(),
+                       "more than " + std::to_string(kMaxWordsPerHierarchyLine) +
+                           " words on one hierarchy line");
     return true;
   }
 

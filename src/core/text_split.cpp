@@ -30,6 +30,32 @@ std::vector<std::string_view> split_fields(std::string_view line, char separator
   }
 }
 
+bool split_words(std::string_view line, std::vector<std::string_view>& words,
+                 std::string_view singles, size_t max_words) {
+  words.clear();
+  const auto single = [&](char c) { return singles.find(c) != std::string_view::npos; };
+  size_t i = 0;
+  while (i < line.size()) {
+    if (is_space(line[i])) {
+      ++i;
+      continue;
+    }
+    size_t end = i + 1;
+    if (!single(line[i]))
+      while (end < line.size() && !is_space(line[end]) && !single(line[end])) ++end;
+    if (words.size() == max_words) return false;
+    words.push_back(line.substr(i, end - i));
+    i = end;
+  }
+  return true;
+}
+
+std::vector<std::string_view> split_words(std::string_view line) {
+  std::vector<std::string_view> words;
+  split_words(line, words);
+  return words;
+}
+
 std::string join_fields(const std::vector<std::string>& fields, std::string_view separator) {
   std::string out;
   for (const std::string& f : fields) {

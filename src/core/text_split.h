@@ -2,11 +2,20 @@
 // ("trunk,arms", "0,0.1,0;0,-0.1,0"). Spaces and tabs around a field are not part of it.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace kw {
+
+// the words of a line: runs of characters other than spaces and tabs, each character of
+// `singles` a word of its own ("{" and "}" in a BVH hierarchy). False if the line has more than
+// `max_words` words; `words` then holds the first max_words.
+bool split_words(std::string_view line, std::vector<std::string_view>& words,
+                 std::string_view singles = {}, size_t max_words = SIZE_MAX);
+// the words of a line, however many
+std::vector<std::string_view> split_words(std::string_view line);
 
 // without the spaces and tabs at either end
 std::string_view trim(std::string_view s);

@@ -8,30 +8,6 @@
 
 namespace kw::input_detail {
 
-namespace {
-
-bool is_space(char c) {
-  return c == ' ' || c == '\t';
-}
-
-}  // namespace
-
-std::vector<std::string_view> split_words(std::string_view line) {
-  std::vector<std::string_view> words;
-  size_t i = 0;
-  while (i < line.size()) {
-    if (is_space(line[i])) {
-      ++i;
-      continue;
-    }
-    size_t end = i + 1;
-    while (end < line.size() && !is_space(line[end])) ++end;
-    words.push_back(line.substr(i, end - i));
-    i = end;
-  }
-  return words;
-}
-
 std::string format_double(double value) {
   char buffer[64];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);

@@ -26,12 +26,12 @@ inline constexpr double kZeroQuaternionNorm = 1e-6;         // below: "no orient
 // error naming the line
 using kw::LineReader;
 
-// trim, split_fields and quote_word (core/text_split.h), as the readers have always called them
+// trim, split_fields, split_words and quote_word (core/text_split.h), as the readers have always
+// called them
 using kw::quote_word;
 using kw::split_fields;
+using kw::split_words;
 using kw::trim;
-// words separated by spaces or tabs
-std::vector<std::string_view> split_words(std::string_view line);
 
 // the shortest decimal form that reads back to the same double (std::to_chars)
 std::string format_double(double value);
