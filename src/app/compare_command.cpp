@@ -81,21 +81,31 @@ Summary summarise(const std::vector<Outcome>& v) {
   return {s.success_rate / n, s.mean_walked_s / n, s.mean_E / n};
 }
 
-void run_compare(const CompareArgs& a) {
-  if (!(a.half_seconds > 0)) throw InputError("--half-seconds", 0, "must be positive");
-  const GridWorld world = make_grid_world(a.reference, a.half_seconds);
-  const ObjectiveProblem& problem = world.problem;
-  const ParamTable table = read_param_table_for(a.params, problem.skeleton);
-  // each side under the controller its θ belongs to: the table's settings, the θ file's
-  ObjectiveOptions table_objective = problem.objective, baseline_objective = problem.objective;
-  apply_controller_block(table.controller, table_objective.rollout);
+// The two controllers compared, each under the settings its θ belongs to: the table's
+// controller block, the baseline θ file's.
+struct Sides {
+  ParamTable table;
   ThetaFile baseline_file;  // the baseline θ, the default controller
-  if (!a.baseline_theta.empty()) baseline_file = read_theta_file(a.baseline_theta);
-  apply_controller_block(baseline_file.controller, baseline_objective.rollout);
-  const std::vector<ModulationParams> set = test_set(a.test_set);
-  const int threads = resolve_thread_count(a.threads);
-  const int n = static_cast<int>(set.size());
+  ObjectiveOptions table_objective, baseline_objective;
+};
 
+Sides read_sides(const ObjectiveProblem& problem, const CompareArgs& a) {
+  Sides s{
+      read_param_table_for(a.params, problem.skeleton), {}, problem.objective, problem.objective};
+  apply_controller_block(s.table.controller, s.table_objective.rollout);
+  if (!a.baseline_theta.empty()) s.baseline_file = read_theta_file(a.baseline_theta);
+  apply_controller_block(s.baseline_file.controller, s.baseline_objective.rollout);
+  return s;
+}
+
+// each side's outcome at each P of `set`
+struct Outcomes {
+  std::vector<Outcome> baseline, parameterized;
+};
+
+Outcomes evaluate_sides(const ObjectiveProblem& problem, const Sides& sides,
+                        const std::vector<ModulationParams>& set, int threads) {
+  const int n = static_cast<int>(set.size());
   // the reference for each P, then both controllers on it: every rollout is one task
   std::vector<std::unique_ptr<ReferenceMotion>> refs(set.size());
   parallel_for(n, threads, [&](int i) {
@@ -103,51 +113,68 @@ void run_compare(const CompareArgs& a) {
         reference_for(problem.skeleton, problem.base_walk, set[i]));
   });
   std::vector<Theta> blended;
-  for (const ModulationParams& p : set) blended.push_back(blend_theta(table, p));
-  std::vector<Outcome> baseline(set.size()), parameterized(set.size());
+  for (const ModulationParams& p : set) blended.push_back(blend_theta(sides.table, p));
+  Outcomes out{std::vector<Outcome>(set.size()), std::vector<Outcome>(set.size())};
   parallel_for(2 * n, threads, [&](int task) {
     const int i = task / 2;
     const bool with_table = task % 2 == 1;
-    const ObjectiveResult r = evaluate_objective(problem.skeleton, problem.model.get(), *refs[i],
-                                                 with_table ? blended[i] : baseline_file.theta,
-                                                 with_table ? table_objective : baseline_objective);
+    const ObjectiveResult r =
+        evaluate_objective(problem.skeleton, problem.model.get(), *refs[i],
+                           with_table ? blended[i] : sides.baseline_file.theta,
+                           with_table ? sides.table_objective : sides.baseline_objective);
     Outcome o{r.E, r.fell(), 0.0};
     for (const RolloutResult& h : r.halves) o.walked_s += h.seconds;
-    (with_table ? parameterized : baseline)[i] = o;
+    (with_table ? out.parameterized : out.baseline)[i] = o;
   });
+  return out;
+}
 
-  const Summary b = summarise(baseline), p = summarise(parameterized);
+// one line per P, then the success rates
+void print_comparison(const std::vector<ModulationParams>& set, const Outcomes& o, const Summary& b,
+                      const Summary& p) {
+  std::printf("%-24s %-28s %-28s\n", "P", "baseline: E, walked", "parameterized: E, walked");
+  for (size_t i = 0; i < set.size(); ++i)
+    std::printf("(%5.2f, %5.2f, %5.2f)     %8.1f %5.1f s %-12s %8.1f %5.1f s %s\n", set[i].x,
+                set[i].y, set[i].z, o.baseline[i].E, o.baseline[i].walked_s,
+                o.baseline[i].fell ? "FELL" : "", o.parameterized[i].E, o.parameterized[i].walked_s,
+                o.parameterized[i].fell ? "FELL" : "");
+  std::printf("success rate: baseline %.1f %%, parameterized %.1f %% over %zu points\n",
+              100 * b.success_rate, 100 * p.success_rate, set.size());
+}
+
+nlohmann::json comparison_json(const CompareArgs& a, const Sides& sides,
+                               const std::vector<ModulationParams>& set, const Outcomes& o,
+                               const Summary& b, const Summary& p) {
   nlohmann::json per_point = nlohmann::json::array();
-  for (int i = 0; i < n; ++i)
+  for (size_t i = 0; i < set.size(); ++i)
     per_point.push_back({{"P", {set[i].x, set[i].y, set[i].z}},
-                         {"baseline", outcome_json(baseline[i])},
-                         {"parameterized", outcome_json(parameterized[i])}});
-  if (!a.json) {
-    std::printf("%-24s %-28s %-28s\n", "P", "baseline: E, walked", "parameterized: E, walked");
-    for (int i = 0; i < n; ++i)
-      std::printf("(%5.2f, %5.2f, %5.2f)     %8.1f %5.1f s %-12s %8.1f %5.1f s %s\n", set[i].x,
-                  set[i].y, set[i].z, baseline[i].E, baseline[i].walked_s,
-                  baseline[i].fell ? "FELL" : "", parameterized[i].E, parameterized[i].walked_s,
-                  parameterized[i].fell ? "FELL" : "");
-    std::printf("success rate: baseline %.1f %%, parameterized %.1f %% over %d points\n",
-                100 * b.success_rate, 100 * p.success_rate, n);
-  }
-  const nlohmann::json j = {
-      {"params", a.params},
-      {"baseline", a.baseline_theta.empty() ? "baseline θ" : a.baseline_theta},
-      {"parameterized_controller", to_json(controller_block_of(table_objective.rollout))},
-      {"baseline_controller", to_json(controller_block_of(baseline_objective.rollout))},
-      {"test_set", a.test_set},
-      {"points", n},
-      {"evaluation_s", 2 * a.half_seconds},
-      {"baseline_success_rate", b.success_rate},
-      {"parameterized_success_rate", p.success_rate},
-      {"baseline_mean_walked_s", b.mean_walked_s},
-      {"parameterized_mean_walked_s", p.mean_walked_s},
-      {"baseline_mean_E", b.mean_E},
-      {"parameterized_mean_E", p.mean_E},
-      {"per_point", per_point}};
-  std::cout << j.dump() << "\n";
+                         {"baseline", outcome_json(o.baseline[i])},
+                         {"parameterized", outcome_json(o.parameterized[i])}});
+  return {{"params", a.params},
+          {"baseline", a.baseline_theta.empty() ? "baseline θ" : a.baseline_theta},
+          {"parameterized_controller", to_json(controller_block_of(sides.table_objective.rollout))},
+          {"baseline_controller", to_json(controller_block_of(sides.baseline_objective.rollout))},
+          {"test_set", a.test_set},
+          {"points", set.size()},
+          {"evaluation_s", 2 * a.half_seconds},
+          {"baseline_success_rate", b.success_rate},
+          {"parameterized_success_rate", p.success_rate},
+          {"baseline_mean_walked_s", b.mean_walked_s},
+          {"parameterized_mean_walked_s", p.mean_walked_s},
+          {"baseline_mean_E", b.mean_E},
+          {"parameterized_mean_E", p.mean_E},
+          {"per_point", per_point}};
+}
+
+void run_compare(const CompareArgs& a) {
+  if (!(a.half_seconds > 0)) throw InputError("--half-seconds", 0, "must be positive");
+  const GridWorld world = make_grid_world(a.reference, a.half_seconds);
+  const Sides sides = read_sides(world.problem, a);
+  const std::vector<ModulationParams> set = test_set(a.test_set);
+  const Outcomes o = evaluate_sides(world.problem, sides, set, resolve_thread_count(a.threads));
+  const Summary b = summarise(o.baseline), p = summarise(o.parameterized);
+  if (!a.json) print_comparison(set, o, b, p);
+  std::cout << comparison_json(a, sides, set, o, b, p).dump() << "\n";
 }
 
 }  // namespace

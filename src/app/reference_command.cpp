@@ -42,50 +42,58 @@ void add_mapping(nlohmann::json& j, const MotionImport& in) {
   j["ignored"] = in.map.ignored;
 }
 
-void run_reference(const ReferenceArgs& a) {
-  const Skeleton sk = make_character();
+// the walk the arguments describe: the file as read, then modulated by P and mirrored
+struct BuiltReference {
+  std::optional<MotionImport> imported;  // absent: the base walk synthesised anew
+  ModulationParams p;
+  bool modulated = false;
+  ModulationResult mod;
+  Motion motion;          // what is summarised (and written with --out)
+  Motion reference_base;  // the unmodulated walk, mirrored like `motion`
+};
+
+BuiltReference build_reference(const Skeleton& sk, const ReferenceArgs& a) {
+  BuiltReference b;
   // a file (the shipped base walk by default) through the retargeting map; without the shipped
   // file, the base walk synthesised anew
   const std::string path = a.input.empty() ? default_base_walk_path() : a.input;
-  std::optional<MotionImport> imported;
   if (!a.input.empty() || std::filesystem::exists(path))
-    imported = import_motion_bvh(sk, path, {}, parse_bvh_import_options(a.unit, a.up, a.map));
-  const Motion base = imported ? imported->motion : load_base_walk(sk);
-  const ModulationParams p = parse_p(a.p);
-  const bool modulated = p.x != 0 || p.y != 0 || p.z != 0;
-  ModulationResult mod;
-  if (modulated) mod = modulate_reference(sk, base, p);
-  Motion motion = modulated ? mod.motion : base;
-  Motion reference_base = base;
+    b.imported = import_motion_bvh(sk, path, {}, parse_bvh_import_options(a.unit, a.up, a.map));
+  const Motion base = b.imported ? b.imported->motion : load_base_walk(sk);
+  b.p = parse_p(a.p);
+  b.modulated = b.p.x != 0 || b.p.y != 0 || b.p.z != 0;
+  if (b.modulated) b.mod = modulate_reference(sk, base, b.p);
+  b.motion = b.modulated ? b.mod.motion : base;
+  b.reference_base = base;
   if (a.mirror) {
-    for (Pose& f : motion.frames) f = mirror_pose(sk, f);
-    for (Pose& f : reference_base.frames) f = mirror_pose(sk, f);
+    for (Pose& f : b.motion.frames) f = mirror_pose(sk, f);
+    for (Pose& f : b.reference_base.frames) f = mirror_pose(sk, f);
   }
-  if (!a.out.empty()) write_motion_bvh(sk, motion, a.out);
+  return b;
+}
 
-  const ReferenceSummary s = summarize_reference(sk, motion, &reference_base);
+// the summary and the arguments it came from as one JSON object
+nlohmann::json reference_json(const ReferenceSummary& s, const ReferenceDynamics& dyn,
+                              const BuiltReference& b, const ReferenceArgs& a) {
   nlohmann::json j = to_json(s);
-  // whether a body could produce it: the floor's force and centre of pressure by inverse dynamics
-  ReferenceDynamicsOptions dyn_options;
-  if (a.support == "contacts")
-    dyn_options.support = ReferenceDynamicsOptions::Support::kFootContacts;
-  const ReferenceDynamics dyn = reference_dynamics(sk, motion, dyn_options);
   j.update(to_json(dyn));
   j["source"] = a.input.empty() ? default_base_walk_path() : a.input;
-  j["P"] = {p.x, p.y, p.z};
+  j["P"] = {b.p.x, b.p.y, b.p.z};
   j["mirror"] = a.mirror;
-  if (modulated) {
-    j["com_ik_worst_error_m"] = mod.worst_com_error_m;
-    j["leg_ik_worst_error_m"] = mod.worst_foot_error_m;
+  if (b.modulated) {
+    j["com_ik_worst_error_m"] = b.mod.worst_com_error_m;
+    j["leg_ik_worst_error_m"] = b.mod.worst_foot_error_m;
   }
   if (!a.out.empty()) j["written"] = a.out;
-  if (imported) add_mapping(j, *imported);
-  if (a.json) {
-    std::cout << j.dump() << "\n";
-    if (a.frames)
-      for (const FloorWrench& w : dyn.wrenches) std::cout << to_json(w).dump() << "\n";
-    return;
-  }
+  if (b.imported) add_mapping(j, *b.imported);
+  return j;
+}
+
+// the human-readable summary
+void print_reference(const nlohmann::json& j, const ReferenceSummary& s,
+                     const ReferenceDynamics& dyn, const BuiltReference& b,
+                     const ReferenceArgs& a) {
+  const ModulationParams& p = b.p;
   std::printf("reference %s: %d frames at %.0f Hz (%.2f s)\n",
               j["source"].get<std::string>().c_str(), s.frames, s.fps, s.duration_s);
   std::printf("  speed %.2f m/s, cadence %.1f steps/min, %zu steps, worst foot slide %.3f m\n",
@@ -103,15 +111,32 @@ void run_reference(const ReferenceArgs& a) {
       "  P = (%.3f, %.3f, %.3f): measured upper-body CM offset (%.4f, %.4f) m, pelvis %.4f m\n",
       p.x, p.y, p.z, s.upper_body_com_offset_m.x(), s.upper_body_com_offset_m.y(),
       s.pelvis_offset_m);
-  if (imported) {
+  if (b.imported) {
+    const MotionImport& in = *b.imported;
     std::printf(
         "  read as: layout %s, unit %s%s, up axis %s%s, %zu bodies mapped, %zu joints folded\n",
-        imported->map.layout.c_str(), j["unit"].get<std::string>().c_str(),
-        imported->length_guessed ? " (guessed)" : "", j["up_axis"].get<std::string>().c_str(),
-        imported->up_axis_guessed ? " (guessed)" : "", imported->map.mapped.size(),
-        imported->map.ignored.size());
+        in.map.layout.c_str(), j["unit"].get<std::string>().c_str(),
+        in.length_guessed ? " (guessed)" : "", j["up_axis"].get<std::string>().c_str(),
+        in.up_axis_guessed ? " (guessed)" : "", in.map.mapped.size(), in.map.ignored.size());
   }
   if (!a.out.empty()) std::printf("  wrote %s\n", a.out.c_str());
+}
+
+void run_reference(const ReferenceArgs& a) {
+  const Skeleton sk = make_character();
+  const BuiltReference b = build_reference(sk, a);
+  if (!a.out.empty()) write_motion_bvh(sk, b.motion, a.out);
+  const ReferenceSummary s = summarize_reference(sk, b.motion, &b.reference_base);
+  // whether a body could produce it: the floor's force and centre of pressure by inverse dynamics
+  ReferenceDynamicsOptions dyn_options;
+  if (a.support == "contacts")
+    dyn_options.support = ReferenceDynamicsOptions::Support::kFootContacts;
+  const ReferenceDynamics dyn = reference_dynamics(sk, b.motion, dyn_options);
+  const nlohmann::json j = reference_json(s, dyn, b, a);
+  if (!a.json) return print_reference(j, s, dyn, b, a);
+  std::cout << j.dump() << "\n";
+  if (a.frames)
+    for (const FloorWrench& w : dyn.wrenches) std::cout << to_json(w).dump() << "\n";
 }
 
 }  // namespace

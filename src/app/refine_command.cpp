@@ -7,6 +7,7 @@
 // settings, written after every point; --resume continues a killed pass at the point it was in.
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -87,50 +88,41 @@ double half_seconds_of(const ParamTable& table, const std::string& path) {
   return h;
 }
 
-void run_refine(const RefineArgs& a) {
-  if (a.params.empty() || a.out.empty())
-    throw InputError("refine", 0, "--params and --out are required");
-  const RobustnessSettings settings = settings_for(a);
-  const ParamTable source = read_param_table(a.params);
-  if (source.settings.contains(kPassField))
-    throw InputError(a.params, 0,
-                     "the table has had a robustness pass already: refine the table it came from");
-  const std::string source_checksum = to_json(source)["checksum"].get<std::string>();
-  const GridWorld world =
-      make_grid_world(a.reference, half_seconds_of(source, a.params), source.controller);
-  check_character(source.identity, world.identity, a.params);
+// the world the table was optimised in: the same character and base walk
+void check_same_world(const ParamTable& source, const GridWorld& world, const std::string& path) {
+  check_character(source.identity, world.identity, path);
   if (source.identity.base_walk_hash != world.identity.base_walk_hash)
     throw InputError(
-        a.params, 0,
+        path, 0,
         "the table was optimised on another base walk (hash " + source.identity.base_walk_hash +
             "; this one: " + world.identity.base_walk_hash + "): pass it with --reference");
+}
 
-  // the table being refined and the record of what is done: a resumed pass's, or a new one
-  ParamTable table = source;
-  PassRecord record{to_json(settings), source_checksum, {}};
-  if (std::filesystem::exists(a.out)) {
-    if (!a.resume)
-      throw InputError(a.out, 0, "exists: pass --resume to continue its pass, or remove it");
-    table = read_param_table(a.out);
-    record = pass_record_from(table, a.out);
-    if (record.source_checksum != source_checksum)
-      throw InputError(a.out, 0, "was refined from another table than " + a.params);
-    if (record.settings != to_json(settings))
-      throw InputError(a.out, 0,
-                       "was refined with other settings: " + record.settings.dump() +
-                           "; this run has " + to_json(settings).dump());
-    std::fprintf(stderr, "resumed %s: %zu point(s) done\n", a.out.c_str(), record.points.size());
-  }
-  const auto write = [&] {
-    table.settings[kPassField] = to_json(record);
-    write_param_table(a.out, table);
-  };
-  write();
+// With --resume, the table in --out and its record, checked to continue this pass; the table
+// and record as they stand otherwise.
+void resume_pass(const RefineArgs& a, const RobustnessSettings& settings,
+                 const std::string& source_checksum, ParamTable& table, PassRecord& record) {
+  if (!std::filesystem::exists(a.out)) return;
+  if (!a.resume)
+    throw InputError(a.out, 0, "exists: pass --resume to continue its pass, or remove it");
+  table = read_param_table(a.out);
+  record = pass_record_from(table, a.out);
+  if (record.source_checksum != source_checksum)
+    throw InputError(a.out, 0, "was refined from another table than " + a.params);
+  if (record.settings != to_json(settings))
+    throw InputError(a.out, 0,
+                     "was refined with other settings: " + record.settings.dump() +
+                         "; this run has " + to_json(settings).dump());
+  std::fprintf(stderr, "resumed %s: %zu point(s) done\n", a.out.c_str(), record.points.size());
+}
 
+// the points of `order` not yet in `record`, each refined then appended and written
+void refine_remaining(const std::vector<int>& order, const GridWorld& world,
+                      const RobustnessSettings& settings, int threads, ParamTable& table,
+                      PassRecord& record, const std::function<void()>& write) {
   std::set<int> done;
   for (const RefinedPoint& p : record.points) done.insert(p.grid_index);
-  const std::vector<int> order = robustness_order(source, settings.radius_m);
-  ThreadedEvaluator evaluator(world.problem, a.threads);
+  ThreadedEvaluator evaluator(world.problem, threads);
   std::fprintf(stderr, "refine: %zu point(s), %zu reference(s) each, %d thread(s)\n", order.size(),
                1 + settings.offsets.size(), evaluator.threads());
   int position = 0;
@@ -154,6 +146,10 @@ void run_refine(const RefineArgs& a) {
     record.points.push_back(r);
     write();
   }
+}
+
+// the result line: what the whole pass (resumed parts included) did
+void print_refine_summary(const std::string& out, const PassRecord& record) {
   int replaced = 0;
   long evaluations = 0;
   double seconds = 0.0;
@@ -162,13 +158,40 @@ void run_refine(const RefineArgs& a) {
     evaluations += r.evaluations;
     seconds += r.seconds;
   }
-  std::cout << nlohmann::json{{"table", a.out},
+  std::cout << nlohmann::json{{"table", out},
                               {"points_refined", record.points.size()},
                               {"replaced", replaced},
                               {"evaluations", evaluations},
                               {"seconds", seconds}}
                    .dump()
             << "\n";
+}
+
+void run_refine(const RefineArgs& a) {
+  if (a.params.empty() || a.out.empty())
+    throw InputError("refine", 0, "--params and --out are required");
+  const RobustnessSettings settings = settings_for(a);
+  const ParamTable source = read_param_table(a.params);
+  if (source.settings.contains(kPassField))
+    throw InputError(a.params, 0,
+                     "the table has had a robustness pass already: refine the table it came from");
+  const std::string source_checksum = to_json(source)["checksum"].get<std::string>();
+  const GridWorld world =
+      make_grid_world(a.reference, half_seconds_of(source, a.params), source.controller);
+  check_same_world(source, world, a.params);
+
+  // the table being refined and the record of what is done: a resumed pass's, or a new one
+  ParamTable table = source;
+  PassRecord record{to_json(settings), source_checksum, {}};
+  resume_pass(a, settings, source_checksum, table, record);
+  const auto write = [&] {
+    table.settings[kPassField] = to_json(record);
+    write_param_table(a.out, table);
+  };
+  write();
+  refine_remaining(robustness_order(source, settings.radius_m), world, settings, a.threads, table,
+                   record, write);
+  print_refine_summary(a.out, record);
 }
 
 }  // namespace

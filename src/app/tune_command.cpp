@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <memory>
 
 #include "app/cli_util.h"
@@ -37,14 +38,9 @@ struct TuneArgs {
   bool training_suite = false;
 };
 
-void run_tune(const TuneArgs& a) {
-  const WalkSetup w = make_walk_setup(a.walk);
-  ObjectiveOptions objective;
-  objective.rollout = w.rollout;
-  if (!(a.half_seconds > 0)) throw InputError("--half-seconds", 0, "must be positive");
-  objective.half_seconds = a.half_seconds;
-  const int threads = resolve_thread_count(a.threads);
-  // the references θ is scored on: the one of the walk options, then P + each offset
+// the references θ is scored on: the one of the walk options, then P + each --also offset
+std::vector<std::shared_ptr<const ReferenceMotion>> scored_references(const WalkSetup& w,
+                                                                      const TuneArgs& a) {
   std::vector<std::shared_ptr<const ReferenceMotion>> references = {w.reference};
   const std::vector<ModulationParams> offsets = parse_offsets(a.also_offsets);
   const Motion base = offsets.empty() ? Motion{} : load_base_walk(w.skeleton, a.walk.reference);
@@ -54,28 +50,23 @@ void run_tune(const TuneArgs& a) {
     references.push_back(
         std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
   }
-  // the training suite's world: the same walk and controller, its own copy of the model
-  WalkSetup suite_setup = a.training_suite ? make_walk_setup(a.walk) : WalkSetup{};
-  const SuiteWorld suite = a.training_suite ? make_suite_world(suite_setup, a.walk) : SuiteWorld{};
-  const std::vector<SuiteCase> training =
-      a.training_suite ? training_suite_cases() : std::vector<SuiteCase>{};
-  const auto score = [&](const Theta& theta) {
-    double E = 0.0;
-    for (const auto& ref : references)
-      E += evaluate_objective(w.skeleton, w.model.get(), *ref, theta, objective).E;
-    if (!training.empty()) E += training_suite_score(suite, training, theta);
-    return E;
-  };
+  return references;
+}
 
+// CMA-ES from the walk's θ, every gain within [0, 3]
+Cmaes make_cmaes(const Theta& start, const TuneArgs& a) {
   CmaesOptions co;
   co.seed = a.seed;
   co.sigma0 = a.sigma;
   co.max_iterations = a.iterations;
   co.lower = Eigen::VectorXd::Zero(Theta::kSize);  // every gain acts in its documented direction
   co.upper = Eigen::VectorXd::Constant(Theta::kSize, 3.0);
-  const auto t0 = w.theta.to_array();
-  Cmaes cma(Eigen::Map<const Eigen::VectorXd>(t0.data(), Theta::kSize), co);
+  const auto t0 = start.to_array();
+  return Cmaes(Eigen::Map<const Eigen::VectorXd>(t0.data(), Theta::kSize), co);
+}
 
+// generations until CMA-ES stops, each evaluated in parallel, progress on stderr
+void run_generations(Cmaes& cma, int threads, const std::function<double(const Theta&)>& score) {
   const auto start = std::chrono::steady_clock::now();
   while (!cma.done()) {
     const std::vector<Eigen::VectorXd>& xs = cma.ask();
@@ -90,16 +81,38 @@ void run_tune(const TuneArgs& a) {
         cma.iteration(), cma.best_fitness(), *std::min_element(fitness.begin(), fitness.end()),
         cma.sigma(), cma.evaluations() / elapsed);
   }
+}
+
+void run_tune(const TuneArgs& a) {
+  const WalkSetup w = make_walk_setup(a.walk);
+  ObjectiveOptions objective;
+  objective.rollout = w.rollout;
+  if (!(a.half_seconds > 0)) throw InputError("--half-seconds", 0, "must be positive");
+  objective.half_seconds = a.half_seconds;
+  const std::vector<std::shared_ptr<const ReferenceMotion>> references = scored_references(w, a);
+  // the training suite's world: the same walk and controller, its own copy of the model
+  WalkSetup suite_setup = a.training_suite ? make_walk_setup(a.walk) : WalkSetup{};
+  const SuiteWorld suite = a.training_suite ? make_suite_world(suite_setup, a.walk) : SuiteWorld{};
+  const std::vector<SuiteCase> training =
+      a.training_suite ? training_suite_cases() : std::vector<SuiteCase>{};
+  const auto score = [&](const Theta& theta) {
+    double E = 0.0;
+    for (const auto& ref : references)
+      E += evaluate_objective(w.skeleton, w.model.get(), *ref, theta, objective).E;
+    if (!training.empty()) E += training_suite_score(suite, training, theta);
+    return E;
+  };
+  Cmaes cma = make_cmaes(w.theta, a);
+  run_generations(cma, resolve_thread_count(a.threads), score);
   // CMA-ES samples around its start but never evaluates it: a start better than every sample is
   // the answer
   const double start_E = score(w.theta);
   const bool kept_start = start_E <= cma.best_fitness();
-  const Theta theta = kept_start ? w.theta : theta_of(cma.best_x());
-  const ObjectiveResult r =
-      evaluate_objective(w.skeleton, w.model.get(), *w.reference, theta, objective);
   ThetaFile file;
-  file.theta = theta;
+  file.theta = kept_start ? w.theta : theta_of(cma.best_x());
   file.controller = controller_block_of(w.rollout);
+  const ObjectiveResult r =
+      evaluate_objective(w.skeleton, w.model.get(), *w.reference, file.theta, objective);
   file.record = {{"E", r.E},
                  {"fell", r.fell()},
                  {"distance_m", r.halves[0].distance_m + r.halves[1].distance_m},
@@ -115,8 +128,7 @@ void run_tune(const TuneArgs& a) {
                  {"kept_start", kept_start},
                  {"training_suite", a.training_suite}};
   write_theta_file(a.out, file);
-  const nlohmann::json j = to_json(file);
-  std::printf("%s\n", j.dump().c_str());
+  std::printf("%s\n", to_json(file).dump().c_str());
 }
 
 }  // namespace

@@ -35,53 +35,60 @@ nlohmann::json half_json(const RolloutResult& r, double weight_n) {
           {"wall_s", r.wall_s}};
 }
 
-void run_walk(const WalkArgs& a) {
-  WalkSetup w = make_walk_setup(a);
-  w.rollout.measure_floor_force = true;
-  const double weight_n = mj_getTotalmass(w.model.get()) * 9.81;
+// the result line's numbers and the wall clock they took
+struct WalkOutcome {
   nlohmann::json j;
-  double wall = 0.0, simulated = 0.0;
+  double wall_s = 0.0, simulated_s = 0.0;
   long steps = 0;
-  if (a.seconds > 0) {
-    RolloutOptions o = w.rollout;
-    o.seconds = a.seconds;
-    const RolloutResult r = run_rollout(w.skeleton, w.model.get(), w.reference, w.theta, o);
-    j = half_json(r, weight_n);
-    j["E_track"] = r.track_error;
-    wall = r.wall_s;
-    simulated = r.seconds;
-    steps = r.physics_steps;
-  } else {
-    ObjectiveOptions o;
-    o.rollout = w.rollout;
-    const ObjectiveResult r =
-        evaluate_objective(w.skeleton, w.model.get(), *w.reference, w.theta, o);
-    const RolloutResult& first = r.halves[0].fell ? r.halves[0] : r.halves[1];
-    j = {{"fell", r.fell()},
-         {"fall_time_s", r.fell() ? nlohmann::json(first.fall_time_s +
-                                                   (r.halves[0].fell ? 0.0 : r.halves[0].seconds))
-                                  : nlohmann::json(nullptr)},
-         {"seconds", r.halves[0].seconds + r.halves[1].seconds},
-         {"distance_m", r.halves[0].distance_m + r.halves[1].distance_m},
-         {"reference_distance_m",
-          r.halves[0].reference_distance_m + r.halves[1].reference_distance_m},
-         {"E", r.E},
-         {"E_balance", r.E_balance},
-         {"E_track", r.E_track},
-         {"E_param", r.E_param},
-         {"torque_limit_hits", r.halves[0].torque_limit_hits + r.halves[1].torque_limit_hits},
-         {"peak_floor_force_bw",
-          std::max(r.halves[0].peak_floor_force, r.halves[1].peak_floor_force) / weight_n},
-         {"halves", {half_json(r.halves[0], weight_n), half_json(r.halves[1], weight_n)}}};
-    for (const RolloutResult& h : r.halves) {
-      wall += h.wall_s;
-      simulated += h.seconds;
-      steps += h.physics_steps;
-    }
+};
+
+// --seconds: one rollout of that length
+WalkOutcome walk_for_seconds(const WalkSetup& w, double seconds, double weight_n) {
+  RolloutOptions o = w.rollout;
+  o.seconds = seconds;
+  const RolloutResult r = run_rollout(w.skeleton, w.model.get(), w.reference, w.theta, o);
+  WalkOutcome out{half_json(r, weight_n), r.wall_s, r.seconds, r.physics_steps};
+  out.j["E_track"] = r.track_error;
+  return out;
+}
+
+// the 20 s objective evaluation: reference, then mirror (docs/design.md §8)
+WalkOutcome walk_objective(const WalkSetup& w, double weight_n) {
+  ObjectiveOptions o;
+  o.rollout = w.rollout;
+  const ObjectiveResult r = evaluate_objective(w.skeleton, w.model.get(), *w.reference, w.theta, o);
+  const RolloutResult& first = r.halves[0].fell ? r.halves[0] : r.halves[1];
+  WalkOutcome out;
+  out.j = {
+      {"fell", r.fell()},
+      {"fall_time_s",
+       r.fell() ? nlohmann::json(first.fall_time_s + (r.halves[0].fell ? 0.0 : r.halves[0].seconds))
+                : nlohmann::json(nullptr)},
+      {"seconds", r.halves[0].seconds + r.halves[1].seconds},
+      {"distance_m", r.halves[0].distance_m + r.halves[1].distance_m},
+      {"reference_distance_m", r.halves[0].reference_distance_m + r.halves[1].reference_distance_m},
+      {"E", r.E},
+      {"E_balance", r.E_balance},
+      {"E_track", r.E_track},
+      {"E_param", r.E_param},
+      {"torque_limit_hits", r.halves[0].torque_limit_hits + r.halves[1].torque_limit_hits},
+      {"peak_floor_force_bw",
+       std::max(r.halves[0].peak_floor_force, r.halves[1].peak_floor_force) / weight_n},
+      {"halves", {half_json(r.halves[0], weight_n), half_json(r.halves[1], weight_n)}}};
+  for (const RolloutResult& h : r.halves) {
+    out.wall_s += h.wall_s;
+    out.simulated_s += h.seconds;
+    out.steps += h.physics_steps;
   }
-  j["sim_steps_per_s"] = wall > 0 ? steps / wall : 0.0;
-  j["realtime_factor"] = wall > 0 ? simulated / wall : 0.0;
-  j["wall_s"] = wall;
+  return out;
+}
+
+// what was walked: speed, reference, P, θ, controller, table and push
+void add_walk_context(nlohmann::json& j, const WalkOutcome& o, const WalkSetup& w,
+                      const WalkArgs& a) {
+  j["sim_steps_per_s"] = o.wall_s > 0 ? o.steps / o.wall_s : 0.0;
+  j["realtime_factor"] = o.wall_s > 0 ? o.simulated_s / o.wall_s : 0.0;
+  j["wall_s"] = o.wall_s;
   j["reference"] = w.reference_name;
   j["P"] = {w.p.x, w.p.y, w.p.z};
   j["theta"] = to_json(w.theta);
@@ -92,15 +99,27 @@ void run_walk(const WalkArgs& a) {
                  {"duration_s", w.rollout.push.duration_s},
                  {"every_s", w.rollout.push.every_s},
                  {"direction", {w.rollout.push.direction.x(), w.rollout.push.direction.y()}}};
-  if (!a.json) {
-    std::printf("walk %s, P=(%.2f, %.2f, %.2f): %s after %.2f s, %.2f m of %.2f m",
-                w.reference_name.c_str(), w.p.x, w.p.y, w.p.z,
-                j["fell"].get<bool>() ? "FELL" : "walking", j["seconds"].get<double>(),
-                j["distance_m"].get<double>(), j["reference_distance_m"].get<double>());
-    if (j.contains("E")) std::printf(", E = %.1f", j["E"].get<double>());
-    std::printf(", %.1fx real time\n", j["realtime_factor"].get<double>());
-  }
-  std::cout << j.dump() << "\n";
+}
+
+// the human-readable line above the JSON one
+void print_walk_line(const WalkSetup& w, const nlohmann::json& j) {
+  std::printf("walk %s, P=(%.2f, %.2f, %.2f): %s after %.2f s, %.2f m of %.2f m",
+              w.reference_name.c_str(), w.p.x, w.p.y, w.p.z,
+              j["fell"].get<bool>() ? "FELL" : "walking", j["seconds"].get<double>(),
+              j["distance_m"].get<double>(), j["reference_distance_m"].get<double>());
+  if (j.contains("E")) std::printf(", E = %.1f", j["E"].get<double>());
+  std::printf(", %.1fx real time\n", j["realtime_factor"].get<double>());
+}
+
+void run_walk(const WalkArgs& a) {
+  WalkSetup w = make_walk_setup(a);
+  w.rollout.measure_floor_force = true;
+  const double weight_n = mj_getTotalmass(w.model.get()) * 9.81;
+  WalkOutcome o =
+      a.seconds > 0 ? walk_for_seconds(w, a.seconds, weight_n) : walk_objective(w, weight_n);
+  add_walk_context(o.j, o, w, a);
+  if (!a.json) print_walk_line(w, o.j);
+  std::cout << o.j.dump() << "\n";
 }
 
 }  // namespace
