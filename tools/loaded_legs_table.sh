@@ -2,7 +2,8 @@
 # The loaded-leg research options side by side on the robustness suite (docs/walking.md, "Loaded
 # legs"): one line per configuration, "θ options : walked/cases, max push forward/back/left/right
 # N, p99 torque N m", from `./kw robustness --json`. Extra arguments go to every run (e.g.
-# --threads 1). KW=path/to/kinectwalker skips ./kw's rebuild.
+# --threads 1). KW=path/to/kinectwalker-offline (robustness is the offline program's) skips
+# ./kw's rebuild.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 KW=${KW:-./kw}

@@ -1,11 +1,11 @@
-// Registers each subcommand of the kinectwalker CLI; one file per command (app/*_command.cpp).
+// Registers each subcommand of the CLI; one file per command (app/*_command.cpp). The runtime
+// binary (kinectwalker, app/runtime_main.cpp) and the offline one (kinectwalker-offline,
+// app/offline_main.cpp) each register their own; ./kw dispatches to either.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 namespace kw::app {
-
-void add_commands(CLI::App& app);
 
 void add_reference_command(CLI::App& app);
 void add_demo_command(CLI::App& app);

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/walk_setup.h"
+#include "app/offline_setup.h"
 #include "core/error.h"
 #include "optimize/parallel_evaluation.h"
 #include "params/idw.h"

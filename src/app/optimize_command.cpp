@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "app/commands.h"
-#include "app/walk_setup.h"
+#include "app/offline_setup.h"
 #include "core/error.h"
 #include "optimize/grid_optimizer.h"
 #include "optimize/mpi_evaluator.h"

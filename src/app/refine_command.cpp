@@ -14,7 +14,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "app/walk_setup.h"
+#include "app/offline_setup.h"
 #include "core/error.h"
 #include "core/json_fields.h"
 #include "optimize/robustness_pass.h"

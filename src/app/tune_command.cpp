@@ -12,7 +12,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "app/walk_setup.h"
+#include "app/offline_setup.h"
 #include "core/error.h"
 #include "optimize/cmaes.h"
 #include "optimize/parallel_evaluation.h"

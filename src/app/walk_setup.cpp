@@ -55,22 +55,6 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "write a CSV line per 30 Hz frame (state of body and controller)");
 }
 
-SuiteWorld make_suite_world(WalkSetup& w, const WalkArgs& a) {
-  SuiteWorld world;
-  world.skeleton = w.skeleton;
-  world.model = std::move(w.model);
-  world.reference = w.reference;
-  world.base_walk = load_base_walk(world.skeleton, a.reference);
-  world.p = w.p;
-  world.mirror = a.mirror;
-  world.theta = w.theta;
-  world.rollout = w.rollout;
-  if (!a.params.empty() && !a.zero_feedback)
-    world.table =
-        std::make_shared<const ParamTable>(read_param_table_for(a.params, world.skeleton));
-  return world;
-}
-
 FeedforwardMends parse_mends(const std::string& text) {
   if (text == "legacy") return {};
   if (text == "mended") return FeedforwardMends::all();
@@ -178,14 +162,6 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   if (!a.controller.empty()) w.rollout.controller.mends = parse_mends(a.controller);
   if (!a.trace.empty()) add_trace(a.trace, w.rollout);
   return w;
-}
-
-GridWorld make_grid_world(const std::string& reference, double half_seconds,
-                          const ControllerBlock& controller) {
-  const Skeleton skeleton = make_character();
-  return kw::make_grid_world(skeleton, load_base_walk(skeleton, reference),
-                             reference.empty() ? "data/base_walk.bvh" : reference, half_seconds,
-                             controller);
 }
 
 }  // namespace kw::app

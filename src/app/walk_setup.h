@@ -1,7 +1,8 @@
 // The options shared by the commands that simulate (walk, render, tune, robustness) and what they
 // build from them: the character, its MuJoCo model, the (modulated, mirrored) reference, θ and
-// the rollout options. θ files and their controller block are params/'s (theta_file.h,
-// controller_block.h); this is the command line's glue onto them.
+// the rollout options. Both binaries link it; what only the offline one needs (the robustness
+// suite's and the grid's worlds) is in app/offline_setup.h. θ files and their controller block are
+// params/'s (theta_file.h, controller_block.h); this is the command line's glue onto them.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,11 +10,9 @@
 #include <optional>
 #include <string>
 
-#include "optimize/grid_world.h"
 #include "params/controller_block.h"
 #include "params/param_table.h"
 #include "reference/modulated_reference.h"
-#include "robustness/case_runner.h"
 #include "rollout/rollout.h"
 #include "sim/mujoco_model.h"
 
@@ -58,17 +57,8 @@ struct WalkSetup {
 
 WalkSetup make_walk_setup(const WalkArgs& args);
 
-// The robustness suite's world for the walk and controller of `args` (its model moves out of
-// `w`); with --params, the table's blend at each case's P, unless --zero-feedback.
-SuiteWorld make_suite_world(WalkSetup& w, const WalkArgs& args);
-
 // "legacy" (none), "mended" (all) or a comma-separated list of FeedforwardMends' field names;
 // throws InputError naming the unknown one.
 FeedforwardMends parse_mends(const std::string& text);
-
-// The grid world (optimize/grid_world.h) of the base walk at `reference` (empty: the shipped
-// one, named data/base_walk.bvh in the table).
-GridWorld make_grid_world(const std::string& reference, double half_seconds,
-                          const ControllerBlock& controller = {});
 
 }  // namespace kw::app

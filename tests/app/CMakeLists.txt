@@ -70,7 +70,7 @@ add_test(NAME cli.robust_theta_plays_wave_without_falls COMMAND kinectwalker pla
 set_tests_properties(cli.robust_theta_plays_wave_without_falls PROPERTIES PASS_REGULAR_EXPRESSION
   "\"falls\":0,")
 # tune --also: θ scored on extra modulated references (1 generation of 0.5 s halves)
-add_test(NAME cli.tune_also_references COMMAND kinectwalker tune --also "0,-0.005,0;0,0,0.005" --iterations 1
+add_test(NAME cli.tune_also_references COMMAND kinectwalker-offline tune --also "0,-0.005,0;0,0,0.005" --iterations 1
          --threads 2 --half-seconds 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
 set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION
   "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"references\":3")
@@ -170,3 +170,16 @@ set_tests_properties(cli.shipped_trailing_leg_theta_carries_its_compliance PROPE
   PASS_REGULAR_EXPRESSION "\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_swing_leg_only\":true")
 add_test(NAME cli.bad_compliance_is_an_error COMMAND kinectwalker walk --compliance 1,-2,3 --seconds 1)
 set_tests_properties(cli.bad_compliance_is_an_error PROPERTIES WILL_FAIL TRUE)
+# Two programs (src/app/CMakeLists.txt): the runtime one has no offline command, the offline one
+# has them, and the runtime one links neither the optimiser (kw_optimize) nor MPI
+add_test(NAME cli.runtime_has_no_optimize COMMAND kinectwalker optimize --grid smoke)
+set_tests_properties(cli.runtime_has_no_optimize PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.runtime_lists_no_offline_command COMMAND kinectwalker --help)
+set_tests_properties(cli.runtime_lists_no_offline_command PROPERTIES
+  PASS_REGULAR_EXPRESSION "kinectwalker-offline's"
+  FAIL_REGULAR_EXPRESSION "\n  (robustness|tune|optimize|refine|compare|report) ")
+add_test(NAME cli.offline_has_optimize COMMAND kinectwalker-offline optimize --help)
+set_tests_properties(cli.offline_has_optimize PROPERTIES PASS_REGULAR_EXPRESSION "--grid")
+add_test(NAME cli.runtime_links_no_optimiser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_links_no_optimiser.sh
+                 $<TARGET_FILE:kinectwalker> $<TARGET_FILE:kinectwalker-offline>)

@@ -1,7 +1,8 @@
-// End-to-end tests of `kinectwalker optimize --grid smoke` (app/optimize_command.cpp) with the
-// real rollouts: the smoke grid's table, kill -9 then --resume reproducing the uninterrupted
-// table, and an MPI run (mpirun -np 3) giving the threaded run's table. The binary is found via
-// KW_BINARY; each run takes a few seconds on two cores.
+// End-to-end tests of `kinectwalker-offline optimize --grid smoke` (app/optimize_command.cpp) with
+// the real rollouts: the smoke grid's table, kill -9 then --resume reproducing the uninterrupted
+// table, and an MPI run (mpirun -np 3) giving the threaded run's table. The offline binary is
+// found via KW_OFFLINE_BINARY, the runtime one (walk) via KW_BINARY; each run takes a few seconds
+// on two cores.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -50,7 +51,7 @@ CommandRun run(const std::string& command) {
 }
 
 std::string optimize_args(const fs::path& dir, int threads) {
-  return std::string(KW_BINARY) + " optimize --grid smoke --seed 7 --threads " +
+  return std::string(KW_OFFLINE_BINARY) + " optimize --grid smoke --seed 7 --threads " +
          std::to_string(threads) + " --out " + (dir / "table.json").string();
 }
 
@@ -95,7 +96,7 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
       run(std::string(KW_BINARY) + " walk --params " + table + " --P 0,0,0.05 --seconds 1 --json");
   ASSERT_EQ(walk.status, 0) << walk.output;
   EXPECT_THAT(walk.output, HasSubstr("\"params\":\"" + table + "\""));
-  const CommandRun compare = run(std::string(KW_BINARY) + " compare --params " + table +
+  const CommandRun compare = run(std::string(KW_OFFLINE_BINARY) + " compare --params " + table +
                                  " --test-set quick --half-seconds 0.5 --threads 2 --json");
   ASSERT_EQ(compare.status, 0) << compare.output;
   nlohmann::json c = nlohmann::json::parse(compare.output.substr(compare.output.find('{')));
@@ -107,7 +108,7 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
   // `report`: Table 1 and the picture, from the table and from the run's checkpoint
   const std::string figure = (dir / "space.png").string();
   const CommandRun report =
-      run(std::string(KW_BINARY) + " report --params " + table + " --figure " + figure);
+      run(std::string(KW_OFFLINE_BINARY) + " report --params " + table + " --figure " + figure);
   ASSERT_EQ(report.status, 0) << report.output;
   EXPECT_THAT(report.output, HasSubstr("| initial points | 3 / 3 |"));
   nlohmann::json rj = nlohmann::json::parse(report.output.substr(report.output.find('{')));
@@ -117,7 +118,7 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
   EXPECT_GT(fs::file_size(figure), 1000u);
   const std::string exported = (dir / "from_checkpoint.json").string();
   const CommandRun from_checkpoint =
-      run(std::string(KW_BINARY) + " report --checkpoint " +
+      run(std::string(KW_OFFLINE_BINARY) + " report --checkpoint " +
           (dir / "table.json.checkpoint").string() + " --table-out " + exported + " --json");
   ASSERT_EQ(from_checkpoint.status, 0) << from_checkpoint.output;
   EXPECT_THAT(from_checkpoint.output, HasSubstr("\"position\":3"));
@@ -157,7 +158,7 @@ TEST(OptimizeCommand, TableRecordsTheControllerItWasOptimisedUnder) {
       run(std::string(KW_BINARY) + " walk --params " + table + " --seconds 0.5 --json");
   ASSERT_EQ(walk.status, 0) << walk.output;
   EXPECT_THAT(walk.output, HasSubstr("\"controller\":{\"heading_gain\":0.05,\"kt\":300.0}"));
-  const CommandRun compare = run(std::string(KW_BINARY) + " compare --params " + table +
+  const CommandRun compare = run(std::string(KW_OFFLINE_BINARY) + " compare --params " + table +
                                  " --test-set quick --half-seconds 0.3 --threads 2 --json");
   ASSERT_EQ(compare.status, 0) << compare.output;
   nlohmann::json c = nlohmann::json::parse(compare.output.substr(compare.output.find('{')));
@@ -221,8 +222,8 @@ TEST(OptimizeCommand, RefineRecordsThePassAndResumesAfterKillNine) {
   ASSERT_EQ(run(optimize_args(dir, 2)).status, 0);
   const std::string table = (dir / "table.json").string();
   const auto refine_args = [&](const std::string& out) {
-    return std::string(KW_BINARY) + " refine --params " + table + " --out " + (dir / out).string() +
-           " --iterations 1 --threads 2";
+    return std::string(KW_OFFLINE_BINARY) + " refine --params " + table + " --out " +
+           (dir / out).string() + " --iterations 1 --threads 2";
   };
   const CommandRun whole = run(refine_args("whole.json"));
   ASSERT_EQ(whole.status, 0) << whole.output;
@@ -249,8 +250,8 @@ TEST(OptimizeCommand, RefineRecordsThePassAndResumesAfterKillNine) {
   EXPECT_NE(again.status, 0);
   EXPECT_THAT(again.output, HasSubstr("pass --resume"));
   const CommandRun twice =
-      run(std::string(KW_BINARY) + " refine --params " + (dir / "whole.json").string() + " --out " +
-          (dir / "twice.json").string());
+      run(std::string(KW_OFFLINE_BINARY) + " refine --params " + (dir / "whole.json").string() +
+          " --out " + (dir / "twice.json").string());
   EXPECT_NE(twice.status, 0);
   EXPECT_THAT(twice.output, HasSubstr("robustness pass already"));
 

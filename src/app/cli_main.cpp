@@ -1,15 +1,18 @@
-// kinectwalker: the command-line program behind ./kw.
-#include <CLI/CLI.hpp>
+#include "app/cli_main.h"
+
 #include <cstdio>
 #include <exception>
 
-#include "app/commands.h"
 #include "core/error.h"
 
-int main(int argc, char** argv) {
-  CLI::App app{"kinectwalker: performance-based biped control (Lee & Kwon 2017)"};
+namespace kw::app {
+
+int run_cli(int argc, char** argv, const char* description, const char* footer,
+            void (*add_commands)(CLI::App&)) {
+  CLI::App app{description};
+  app.footer(footer);
   app.require_subcommand(1);
-  kw::app::add_commands(app);
+  add_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -23,3 +26,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace kw::app
