@@ -70,17 +70,12 @@ void run_render_performance(const RenderArgs& a) {
   ro.distance = 3.0;
   ro.lookat_height = 1.0;
   OffscreenRenderer renderer(model.get(), ro);
-  DataPtr data = make_data(model.get());
   const double to = a.to_s > 0.0 ? a.to_s : keys.back().t;
+  const std::vector<std::vector<double>> qpos =
+      performance_qpos(sk, model.get(), keys, a.from_s, to);
+  if (qpos.empty()) throw InputError("--from", 0, "need 0 <= --from <= --to");
   std::vector<Image> frames;
-  const int n_frames = static_cast<int>(std::floor((to - a.from_s) * kPoseRateHz + 1e-6)) + 1;
-  if (a.from_s < 0.0 || n_frames < 1) throw InputError("--from", 0, "need 0 <= --from <= --to");
-  for (int f = 0; f < n_frames; ++f) {
-    const double t = a.from_s + f / kPoseRateHz;
-    pose_to_qpos(sk, model.get(), performance_pose(sk, performance_key_at(keys, t)), data->qpos);
-    mj_forward(model.get(), data.get());
-    frames.push_back(renderer.render(data.get()));
-  }
+  for (const std::vector<double>& q : qpos) frames.push_back(renderer.render_qpos(q));
   create_parent_folder(a.out);
   const int n = std::max(1, a.sheet_frames);
   std::vector<Image> picked;
@@ -101,38 +96,20 @@ void render_game(const RenderArgs& a) {
   const GameKind kind = parse_game(a.game);
   auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
   std::unique_ptr<PlayWorld> world = make_game_world(skeleton, walk, ThetaSource(), a.game, a.seed);
-  PlaySession& session = *world->session;
   const Game& game = *game_of(*world);
-  const mjModel* model = world->model.get();
   const double seconds = a.walk.seconds > 0 ? a.walk.seconds : 8.0;
-  const std::vector<PersonFrame> frames = game_player_frames(skeleton, kind, seconds);
-  // the frame with the most thrown objects (and bullets) within 2.5 m of the pelvis, the last
-  // such one
-  std::vector<double> best;
-  int best_count = -1;
-  for (const PersonFrame& f : frames) {
-    world->rules->tick(session, &f, {});
-    const Simulation& sim = session.walker().simulation();
-    int near = 0;
-    for (int i = 0; i < game.pool().size(); ++i)
-      if (game.pool().in_play(i) &&
-          (game.pool().position(sim, i) - sim.root_position()).norm() < 2.5)
-        ++near;
-    if (near >= best_count) {
-      best_count = near;
-      best.assign(sim.qpos().data(), sim.qpos().data() + model->nq);
-    }
-  }
+  const BusiestFrame best =
+      play_to_busiest_frame(*world, game_player_frames(skeleton, kind, seconds));
   RenderOptions ro = default_render_options();
   ro.width = a.width;
   ro.height = a.height;
   ro.distance = 4.5;
-  OffscreenRenderer renderer(model, ro);
+  OffscreenRenderer renderer(world->model.get(), ro);
   create_parent_folder(a.out);
-  write_png(renderer.render_qpos(best), a.out);
+  write_png(renderer.render_qpos(best.qpos), a.out);
   const GameScore& s = game.score();
   std::printf("%s: %.1f s, %ld thrown, %ld hits, %ld falls, %ld shots; %d objects near: %s\n",
-              a.game.c_str(), s.seconds, s.spawned, s.hits, s.falls, s.shots, best_count,
+              a.game.c_str(), s.seconds, s.spawned, s.hits, s.falls, s.shots, best.objects_near,
               a.out.c_str());
 }
 

@@ -33,4 +33,26 @@ const Game* game_of(const PlayWorld& world) {
   return rules ? &rules->game() : nullptr;
 }
 
+BusiestFrame play_to_busiest_frame(PlayWorld& world, const std::vector<PersonFrame>& frames,
+                                   double radius_m) {
+  PlaySession& session = *world.session;
+  const Game& game = *game_of(world);
+  const int nq = world.model->nq;
+  BusiestFrame best;
+  for (const PersonFrame& f : frames) {
+    world.rules->tick(session, &f, {});
+    const Simulation& sim = session.walker().simulation();
+    int near = 0;
+    for (int i = 0; i < game.pool().size(); ++i)
+      if (game.pool().in_play(i) &&
+          (game.pool().position(sim, i) - sim.root_position()).norm() < radius_m)
+        ++near;
+    if (near >= best.objects_near) {
+      best.objects_near = near;
+      best.qpos.assign(sim.qpos().data(), sim.qpos().data() + nq);
+    }
+  }
+  return best;
+}
+
 }  // namespace kw

@@ -52,4 +52,17 @@ std::unique_ptr<PlayWorld> make_game_world(const Skeleton& skeleton,
 // the game of a world make_game_world built; null without one
 const Game* game_of(const PlayWorld& world);
 
+// The frame of a played game with the most objects in play near the walker: its qpos and how many
+// were within the radius.
+struct BusiestFrame {
+  std::vector<double> qpos;
+  int objects_near = -1;
+};
+
+// `frames` (the scripted player's, games/game_player.h) through the game of `world`, one tick
+// each; the frame with the most thrown objects (and bullets) within `radius_m` of the pelvis, the
+// last such one. `world` must have a game (make_game_world with one).
+BusiestFrame play_to_busiest_frame(PlayWorld& world, const std::vector<PersonFrame>& frames,
+                                   double radius_m = 2.5);
+
 }  // namespace kw

@@ -195,4 +195,21 @@ std::vector<PersonFrame> render_performance(const Skeleton& sk, const std::strin
   return frames;
 }
 
+std::vector<std::vector<double>> performance_qpos(const Skeleton& skeleton, const mjModel* model,
+                                                  const std::vector<PerformanceKey>& keys,
+                                                  double from_s, double to_s) {
+  const int n_frames = static_cast<int>(std::floor((to_s - from_s) * kPoseRateHz + 1e-6)) + 1;
+  std::vector<std::vector<double>> qpos;
+  if (from_s < 0.0 || n_frames < 1) return qpos;
+  // one qpos carried from frame to frame, from the model's rest position (as an mjData would)
+  std::vector<double> q(model->qpos0, model->qpos0 + model->nq);
+  for (int f = 0; f < n_frames; ++f) {
+    const double t = from_s + f / kPoseRateHz;
+    pose_to_qpos(skeleton, model, performance_pose(skeleton, performance_key_at(keys, t)),
+                 q.data());
+    qpos.push_back(q);
+  }
+  return qpos;
+}
+
 }  // namespace kw

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "performer/kinect_from_character.h"
+#include "sim/mujoco_model.h"
 
 namespace kw {
 
@@ -33,6 +34,12 @@ PerformanceKey performance_key_at(const std::vector<PerformanceKey>& keys, doubl
 
 // The character's pose at `key` (standing at the origin, facing +x).
 Pose performance_pose(const Skeleton& skeleton, const PerformanceKey& key);
+
+// The routine's poses at 30 Hz from `from_s` to `to_s` (s, both included) as `model`'s qpos, each
+// posed by pose_to_qpos (sim/mujoco_model.h); empty unless 0 <= from_s <= to_s.
+std::vector<std::vector<double>> performance_qpos(const Skeleton& skeleton, const mjModel* model,
+                                                  const std::vector<PerformanceKey>& keys,
+                                                  double from_s, double to_s);
 
 // The routine as 30 Hz Kinect v2 frames, with `noise_m` of sensor noise per joint coordinate.
 std::vector<PersonFrame> render_performance(const Skeleton& skeleton, const std::string& name,

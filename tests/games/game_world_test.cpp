@@ -64,5 +64,21 @@ TEST(GameWorld, AGamePlaysThroughThePlayLoop) {
   EXPECT_NEAR(score.seconds, loop.stats().ticks / kPoseRateHz, 1e-9);
 }
 
+// kw render --game's picture: the scripted player through the game, the frame with the most
+// objects near the walker (a stone is thrown at 2.5 s, so by 4 s one is in play near it)
+TEST(GameWorld, PlayToBusiestFramePicksAFrameWithObjectsNear) {
+  const test::PlayCharacter& s = play_character();
+  const auto w = make_game_world(s.sk, s.walk, ThetaSource(), "stones", 1);
+  const BusiestFrame best =
+      play_to_busiest_frame(*w, game_player_frames(s.sk, GameKind::kStones, 4.0));
+  EXPECT_EQ(static_cast<int>(best.qpos.size()), w->model->nq);
+  EXPECT_GE(best.objects_near, 1);
+  // nothing near when the radius is zero: the last frame, none near
+  const auto again = make_game_world(s.sk, s.walk, ThetaSource(), "stones", 1);
+  EXPECT_EQ(play_to_busiest_frame(*again, game_player_frames(s.sk, GameKind::kStones, 1.0), 0.0)
+                .objects_near,
+            0);
+}
+
 }  // namespace
 }  // namespace kw

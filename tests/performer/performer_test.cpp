@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "character/character.h"
+#include "character/mjcf.h"
 #include "kinematics/center_of_mass.h"
 #include "kinematics/forward_kinematics.h"
 #include "performer/calibration.h"
@@ -111,6 +112,22 @@ TEST_F(PerformerTest, PerformancesAreDeterministicAndStartStanding) {
   }
   EXPECT_GT(render_performance(sk, "mixed").size() / kPoseRateHz, 50.0);
   EXPECT_THROW(performance_keys("juggle"), std::invalid_argument);
+}
+
+// the routine posed at 30 Hz as qpos (kw render --performance): both ends included, each frame
+// pose_to_qpos of the pose at its time (after the 1.5 s of standing), nothing for a backward range
+TEST_F(PerformerTest, PerformanceQposPosesEveryThirtiethOfASecond) {
+  const ModelPtr model = load_model(make_mjcf(sk));
+  const std::vector<PerformanceKey> keys = performance_keys("wave");
+  const std::vector<std::vector<double>> qpos = performance_qpos(sk, model.get(), keys, 2.0, 3.0);
+  ASSERT_EQ(qpos.size(), 31u);
+  std::vector<double> expected(model->qpos0, model->qpos0 + model->nq);
+  pose_to_qpos(sk, model.get(), performance_pose(sk, performance_key_at(keys, 2.0 + 10 / 30.0)),
+               expected.data());
+  EXPECT_EQ(qpos[10], expected);
+  EXPECT_NE(qpos[0], qpos[30]);
+  EXPECT_TRUE(performance_qpos(sk, model.get(), keys, 1.0, 0.5).empty());
+  EXPECT_TRUE(performance_qpos(sk, model.get(), keys, -0.1, 0.5).empty());
 }
 
 }  // namespace
