@@ -36,6 +36,7 @@ struct TuneArgs {
   double half_seconds = 10.0;  // the evaluation's halves (10 s: the paper's 20 s)
   // also score θ on the training suite (robustness/training_suite.h): offsets, pushes, frictions
   bool training_suite = false;
+  TrainingPushes training_pushes;  // its push forces and phases
 };
 
 // the references θ is scored on: the one of the walk options, then P + each --also offset
@@ -94,7 +95,7 @@ void run_tune(const TuneArgs& a) {
   WalkSetup suite_setup = a.training_suite ? make_walk_setup(a.walk) : WalkSetup{};
   const SuiteWorld suite = a.training_suite ? make_suite_world(suite_setup, a.walk) : SuiteWorld{};
   const std::vector<SuiteCase> training =
-      a.training_suite ? training_suite_cases() : std::vector<SuiteCase>{};
+      a.training_suite ? training_suite_cases(a.training_pushes) : std::vector<SuiteCase>{};
   const auto score = [&](const Theta& theta) {
     double E = 0.0;
     for (const auto& ref : references)
@@ -127,6 +128,10 @@ void run_tune(const TuneArgs& a) {
                  {"E_all_references", kept_start ? start_E : cma.best_fitness()},
                  {"kept_start", kept_start},
                  {"training_suite", a.training_suite}};
+  if (a.training_suite) {
+    file.record["training_pushes_N"] = a.training_pushes.forces_n;
+    file.record["training_phases"] = a.training_pushes.phases;
+  }
   write_theta_file(a.out, file);
   std::printf("%s\n", to_json(file).dump().c_str());
 }
@@ -151,6 +156,14 @@ void add_tune_command(CLI::App& app) {
                 "also score θ on the training suite (a 40 s walk, offsets ±2 cm, 150 N pushes, "
                 "frictions 0.7 and 1.2; not the standard suite's cases): 1000 per fall and the "
                 "share left");
+  cmd->add_option("--training-pushes", args->training_pushes.forces_n,
+                  "the training suite's push forces, N (default 150; e.g. 150,250)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--training-phases", args->training_pushes.phases,
+                  "the step phases its pushes start at (default 0.1,0.6)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 0.999));
   cmd->callback([args] { run_tune(*args); });
 }
 

@@ -43,6 +43,9 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                 "rule 1 aims the stance foot flat on the floor, not at the reference's heel rise");
   cmd->add_flag("--hold-swing-hip", a.hold_swing_hip,
                 "a step extended past its reference end holds the swing hip's last angle");
+  cmd->add_flag("--quadratic-target", a.quadratic_target,
+                "the target moves on within a 30 Hz frame with its feed-forward acceleration, "
+                "reaching the next target at the frame's end (default: with its rate alone)");
   cmd->add_option(
       "--compliance", a.compliance,
       "legs on the floor compliant: apparent inertia of hip, knee, ankle in kg m² and "
@@ -118,6 +121,7 @@ ControllerBlock with_overrides(ControllerBlock b, const WalkArgs& a) {
   if (a.stance_height) b.stance_height_servo = a.stance_height;
   if (a.flat_stance_foot) b.flat_stance_foot = true;
   if (a.hold_swing_hip) b.extension_holds_swing_hip = true;
+  if (a.quadratic_target) b.quadratic_target = true;
   return b;
 }
 

@@ -38,6 +38,7 @@ struct WalkArgs {
   bool zero_feedback = false;  // every feedback gain of θ zero (the open-loop tracking)
   bool flat_stance_foot = false;
   bool hold_swing_hip = false;
+  bool quadratic_target = false;  // RolloutOptions::quadratic_target
   std::string compliance;  // HIP,KNEE,ANKLE[,T]: legs on the floor compliant (kg m², s)
   bool json = false;
   std::string trace;  // CSV of every 30 Hz frame

@@ -61,12 +61,13 @@ ControllerBlock controller_block_from_json(const nlohmann::json& c, const jf::Wh
   b.flat_stance_foot = flag(c, where, "flat_stance_foot");
   b.extension_holds_swing_hip = flag(c, where, "extension_holds_swing_hip");
   b.stance_height_servo = number(c, where, "stance_height_servo", 0.0, 1.0);
+  b.quadratic_target = flag(c, where, "quadratic_target");
   if (others == OtherFields::kRefused)
     jf::known_fields(
         c, where,
         {"kt", "heading_gain", "feedforward_mended", "compliance", "compliance_swing_leg_only",
          "compliance_touchdown_s", "compliance_before_touchdown_m", "flat_stance_foot",
-         "extension_holds_swing_hip", "stance_height_servo"});
+         "extension_holds_swing_hip", "stance_height_servo", "quadratic_target"});
   return b;
 }
 
@@ -86,6 +87,7 @@ nlohmann::json to_json(const ControllerBlock& b) {
   if (b.flat_stance_foot.value_or(false)) j["flat_stance_foot"] = true;
   if (b.extension_holds_swing_hip.value_or(false)) j["extension_holds_swing_hip"] = true;
   if (b.stance_height_servo.value_or(0.0) > 0.0) j["stance_height_servo"] = *b.stance_height_servo;
+  if (b.quadratic_target.value_or(false)) j["quadratic_target"] = true;
   return j;
 }
 
@@ -99,6 +101,7 @@ ControllerBlock controller_block_of(const RolloutOptions& rollout) {
   b.flat_stance_foot = c.flat_stance_foot;
   b.extension_holds_swing_hip = c.extension_holds_swing_hip;
   b.stance_height_servo = c.stance_height_servo;
+  b.quadratic_target = rollout.quadratic_target;
   return b;
 }
 
@@ -111,6 +114,7 @@ void apply_controller_block(const ControllerBlock& b, RolloutOptions& rollout) {
   c.flat_stance_foot = b.flat_stance_foot.value_or(c.flat_stance_foot);
   c.extension_holds_swing_hip = b.extension_holds_swing_hip.value_or(c.extension_holds_swing_hip);
   c.stance_height_servo = b.stance_height_servo.value_or(c.stance_height_servo);
+  rollout.quadratic_target = b.quadratic_target.value_or(rollout.quadratic_target);
 }
 
 }  // namespace kw

@@ -8,7 +8,7 @@
 //    "compliance_swing_leg_only": bool, "compliance_touchdown_s": s in [0, 1],
 //    "compliance_before_touchdown_m": m in [0, 0.1],
 //    "flat_stance_foot": bool, "extension_holds_swing_hip": bool,
-//    "stance_height_servo": fraction in [0, 1]}
+//    "stance_height_servo": fraction in [0, 1], "quadratic_target": bool}
 #pragma once
 
 #include <optional>
@@ -31,6 +31,7 @@ struct ControllerBlock {
   std::optional<bool> flat_stance_foot = std::nullopt;
   std::optional<bool> extension_holds_swing_hip = std::nullopt;
   std::optional<double> stance_height_servo = std::nullopt;
+  std::optional<bool> quadratic_target = std::nullopt;  // RolloutOptions::quadratic_target
 };
 
 // Which fields a block's object may hold besides its own.

@@ -6,15 +6,15 @@
 
 namespace kw {
 
-std::vector<SuiteCase> training_suite_cases() {
+std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes) {
   SuiteConfig c;
   // a long plain walk: a θ that walks every perturbed case but not a stable cycle is no gain
   // (a third round without it fell in the 120 s walk at 30.5 s, docs/walking.md)
   c.base_seconds = 40.0;
   c.offset_magnitudes_m = {0.02};
   c.offset_seconds = 8.0;
-  c.push_forces_n = {150.0};
-  c.push_phases = {0.1, 0.6};
+  c.push_forces_n = pushes.forces_n;
+  c.push_phases = pushes.phases;
   c.push_walk_on_s = 3.0;
   c.frictions = {0.7, 1.2};
   c.stiffness_factors = {};

@@ -11,10 +11,17 @@
 
 namespace kw {
 
-// A 40 s plain walk, offsets ±2 cm along each axis (8 s each), a 150 N × 0.2 s push in each
-// direction at phases 0.1 and 0.6 (3 s walked after it), frictions 0.7 and 1.2 (8 s): 17 cases,
-// ~170 s of walking.
-std::vector<SuiteCase> training_suite_cases();
+// The pushes of the training suite: each force × 0.2 s in each direction at each phase. A θ that
+// walks every case scores only its E, so once the defaults are passed a harder set keeps the
+// search pulled toward robustness (docs/walking.md, "Harder pushes in training").
+struct TrainingPushes {
+  std::vector<double> forces_n = {150.0};
+  std::vector<double> phases = {0.1, 0.6};
+};
+
+// A 40 s plain walk, offsets ±2 cm along each axis (8 s each), the pushes (3 s walked after
+// each), frictions 0.7 and 1.2 (8 s): with the default pushes 17 cases, ~170 s of walking.
+std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {});
 
 // Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 0 for a case walked
 // to its end: below 1000 only if every case walks; each case walked with `theta`.

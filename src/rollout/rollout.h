@@ -29,6 +29,12 @@ struct RolloutOptions {
   FallOptions fall = default_fall_options();
   TrackingErrorWeights weights;
   PushSchedule push;                 // none by default
+  // the target moves on within a 30 Hz frame with its feed-forward acceleration as well as its
+  // rate, q(τ) = q · Exp(ω τ + ½ ω̇ τ²) with rate ω + ω̇ τ, and so reaches the next target at the
+  // frame's end; with the rate alone (false, legacy) it falls ½ ω̇ dt² short and its rate lags
+  // what ω̇ prescribes by ω̇ τ: a 30 Hz sawtooth in the desired accelerations (docs/walking.md,
+  // "The target within a frame")
+  bool quadratic_target = false;
   int record_every_frames = 0;       // keep qpos every this many 30 Hz frames (0: none)
   bool measure_floor_force = false;  // the feet's floor force and flight in every physics step
   // called after every 30 Hz frame with the simulation and the controller (logs, viewers)

@@ -111,18 +111,10 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
     tracking.angular_acceleration[b] *= ff.weight[b];
   }
   const int substeps = static_cast<int>(std::lround(1.0 / (fps * model_->opt.timestep)));
-  tracking.pose.rotations.resize(target.rotations.size());
+  tracking.pose = target;
   for (int s = 0; s < substeps; ++s) {
-    // the target moves on within the frame at the feedforward rate: q(τ) = q · Exp(ω τ)
-    const double tau = s * model_->opt.timestep;
-    tracking.pose.root_position = target.root_position;
-    for (size_t b = 0; b < target.rotations.size(); ++b) {
-      const Vec3 w = tracking.angular_velocity[b] * tau;
-      const double a = w.norm();
-      tracking.pose.rotations[b] =
-          a < 1e-12 ? target.rotations[b]
-                    : Quat(target.rotations[b] * Quat(Eigen::AngleAxisd(a, w / a)));
-    }
+    // the target moves on within the frame (RolloutOptions::quadratic_target)
+    advance_tracking_target(tracking, s * model_->opt.timestep, options_.quadratic_target, moved_);
     // a named perturbation: a push at the chest, or nothing
     mjData* d = sim_.data();
     const bool pushing = options_.push.acting(d->time);
@@ -132,7 +124,7 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
           (pushing ? options_.push.force_n * options_.push.direction[i] : 0.0) +
           (pushed ? push_force_[i] : 0.0);
     if (mid_frame && s == substeps / 2) mid_frame();
-    desired_accelerations(sim_, tracking, options_.gains, qacc_);
+    desired_accelerations(sim_, moved_, options_.gains, qacc_);
     const bool compliant = options_.compliance.enabled();
     const HybridStepResult step = dynamics_.step(
         sim_, qacc_,

@@ -79,6 +79,7 @@ class Walker {
   HybridDynamics dynamics_;
   LegCompliance compliance_;
   Eigen::VectorXd qacc_;
+  TrackingTarget moved_;  // the frame's target moved on to the physics step's time
   int chest_ = 0;
   int frame_ = 0;  // control frames since the last reset
   Vec3 root_prev_ = Vec3::Zero();

@@ -44,6 +44,26 @@ TrackingTarget make_tracking_target(const Skeleton& sk, const Pose& prev, const 
   return t;
 }
 
+void advance_tracking_target(const TrackingTarget& frame, double tau, bool quadratic,
+                             TrackingTarget& at) {
+  const size_t n = frame.pose.rotations.size();
+  at.pose.root_position = frame.pose.root_position;
+  at.pose.rotations.resize(n);
+  at.angular_velocity.resize(n);
+  at.angular_acceleration = frame.angular_acceleration;
+  const double c = quadratic ? 1.0 : 0.0;
+  for (size_t b = 0; b < n; ++b) {
+    const Vec3& w = frame.angular_velocity[b];
+    const Vec3& wdot = frame.angular_acceleration[b];
+    at.angular_velocity[b] = w + c * tau * wdot;
+    const Vec3 turn = (w + 0.5 * c * tau * wdot) * tau;
+    const double a = turn.norm();
+    at.pose.rotations[b] =
+        a < 1e-12 ? frame.pose.rotations[b]
+                  : Quat(frame.pose.rotations[b] * Quat(Eigen::AngleAxisd(a, turn / a)));
+  }
+}
+
 TrackingTarget static_tracking_target(const Pose& pose) {
   TrackingTarget t;
   t.pose = pose;

@@ -56,6 +56,13 @@ struct TrackingTarget {
 TrackingTarget make_tracking_target(const Skeleton& skeleton, const Pose& prev, const Pose& cur,
                                     const Pose& next, double dt);
 
+// `frame` moved on `tau` seconds into its frame, into `at` (its storage reused): at the frame's
+// rate, q(τ) = q · Exp(ω τ) with rate ω; or, `quadratic`, with its acceleration as well,
+// q(τ) = q · Exp(ω τ + ½ ω̇ τ²) with rate ω + ω̇ τ, which for central-difference rates reaches the
+// next pose at τ = dt. ω̇ and the root position stay as they are.
+void advance_tracking_target(const TrackingTarget& frame, double tau, bool quadratic,
+                             TrackingTarget& at);
+
 // A target that holds `pose` still (zero rates).
 TrackingTarget static_tracking_target(const Pose& pose);
 

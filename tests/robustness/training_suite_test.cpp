@@ -36,6 +36,24 @@ TEST(TrainingSuite, SeventeenCasesNoneOfTheStandardSuite) {
   EXPECT_EQ(contacts, 2);
 }
 
+// harder pushes for a θ that already walks the default ones: each force in each direction at each
+// phase, still none of them a standard case
+TEST(TrainingSuite, HarderPushesAreEachForceAtEachPhaseInEachDirection) {
+  const std::vector<SuiteCase> cases =
+      training_suite_cases({{150.0, 250.0}, {0.1, 0.35, 0.6, 0.85}});
+  ASSERT_EQ(cases.size(), 1u + 6u + 2u * 4u * 4u + 2u);
+  std::set<std::string> standard;
+  for (const SuiteCase& c : make_suite_cases(default_suite_config())) standard.insert(c.name);
+  std::set<std::string> names;
+  for (const SuiteCase& c : cases) {
+    EXPECT_EQ(standard.count(c.name), 0u) << c.name;
+    names.insert(c.name);
+  }
+  EXPECT_EQ(names.size(), cases.size());
+  EXPECT_EQ(names.count("push_left_250N_phase0.85"), 1u);
+  EXPECT_EQ(names.count("push_back_150N_phase0.35"), 1u);
+}
+
 TEST(TrainingSuite, AFallScoresOverAThousandAWalkedCaseNothing) {
   SuiteWorld w;
   w.skeleton = make_character();

@@ -143,5 +143,32 @@ TEST(JointTracking, FiniteDifferencesRecoverBodyFrameRates) {
   EXPECT_LT(target.pose.rotations[kChest].angularDistance(pose_at(t).rotations[kChest]), 1e-12);
 }
 
+// within a frame the target moves on: with its acceleration it reaches the next frame's pose at
+// the frame's end at the rate there; with its rate alone it falls ½ ω̇ dt² short and keeps the
+// frame's start rate (the 30 Hz sawtooth of docs/walking.md, "The target within a frame")
+TEST(JointTracking, AQuadraticTargetReachesTheNextFrameAtItsEnd) {
+  SimWorld w;
+  const Vec3 axis = Vec3(0.3, -0.5, 0.8).normalized();
+  const double w0 = 2.0, alpha = 60.0, dt = 1.0 / 30;
+  const auto pose_at = [&](double time) {
+    Pose p = w.standing();
+    p.rotations[kChest] = about(w0 * time + 0.5 * alpha * time * time, axis);
+    return p;
+  };
+  const TrackingTarget frame =
+      make_tracking_target(w.sk, pose_at(-dt), pose_at(0), pose_at(dt), dt);
+  TrackingTarget at;
+  advance_tracking_target(frame, dt, true, at);
+  EXPECT_LT(at.pose.rotations[kChest].angularDistance(pose_at(dt).rotations[kChest]), 1e-9);
+  EXPECT_LT((at.angular_velocity[kChest] - (w0 + alpha * dt) * axis).norm(), 1e-9);
+  advance_tracking_target(frame, dt, false, at);
+  EXPECT_NEAR(at.pose.rotations[kChest].angularDistance(pose_at(dt).rotations[kChest]),
+              0.5 * alpha * dt * dt, 1e-9);
+  EXPECT_LT((at.angular_velocity[kChest] - w0 * axis).norm(), 1e-9);
+  // halfway: the quadratic target is where the motion is
+  advance_tracking_target(frame, 0.5 * dt, true, at);
+  EXPECT_LT(at.pose.rotations[kChest].angularDistance(pose_at(0.5 * dt).rotations[kChest]), 1e-9);
+}
+
 }  // namespace
 }  // namespace kw
