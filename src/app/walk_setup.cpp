@@ -63,21 +63,11 @@ FeedforwardMends parse_mends(const std::string& text) {
   if (text == "mended") return FeedforwardMends::all();
   // a comma-separated list of single mends, to measure each alone
   FeedforwardMends m;
-  for (const std::string_view name : split_fields(text, ',')) {
-    if (name == "first_frame_rates")
-      m.first_frame_rates = true;
-    else if (name == "stance_foot_weight")
-      m.stance_foot_weight = true;
-    else if (name == "extension_rates")
-      m.extension_rates = true;
-    else if (name == "start_on_floor")
-      m.start_on_floor = true;
-    else
+  for (const std::string_view name : split_fields(text, ','))
+    if (!set_mend(name, m))
       throw InputError("--controller", 0,
-                       "'" + std::string(name) +
-                           "' is not legacy, mended or a mend (first_frame_rates, "
-                           "stance_foot_weight, extension_rates, start_on_floor)");
-  }
+                       "'" + std::string(name) + "' is not legacy, mended or a mend (" +
+                           join_fields(feedforward_mend_names(), ", ") + ")");
   return m;
 }
 

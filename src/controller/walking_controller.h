@@ -12,37 +12,12 @@
 #include <functional>
 #include <memory>
 
+#include "controller/feedforward_mends.h"
 #include "controller/simulated_frame.h"
 #include "controller/theta.h"
 #include "reference/reference_motion.h"
 
 namespace kw {
-
-// Mends of defects in how the tracked motion is fed forward (docs/walking.md, "The feed-forward
-// mended"). Each is off in the legacy controller, whose θ and tables were tuned with the defects;
-// mended_controller_settings() turns them all on. Each has a test that fails without it.
-struct FeedforwardMends {
-  // the reference before its first frame is extrapolated quadratically from frames 0..2, so the
-  // first frame's rates are second-order one-sided differences (a one-sided difference gave half
-  // the rate and a spurious acceleration), and the start velocity is the same rate
-  bool first_frame_rates = false;
-  // rule 1 aims the stance foot at slerp(simulated, reference, g): its ankle gets g of the
-  // reference's feed-forward rates (the reference flattening the foot after heel strike drove
-  // the already flat simulated foot past flat into the floor)
-  bool stance_foot_weight = false;
-  // a step being extended feeds forward its own continuation (constant joint rates, the stance
-  // leg held) and its own velocity, not the next step's frozen loading frame; v_d in an extension
-  // is one frame's displacement, not n frames' (it came out n times too large)
-  bool extension_rates = false;
-  // the start pose is moved vertically so the lowest sole corner is on the floor (the CMU walk
-  // started 15.5 mm inside it)
-  bool start_on_floor = false;
-
-  static FeedforwardMends all() { return {true, true, true, true}; }
-  bool any() const {
-    return first_frame_rates || stance_foot_weight || extension_rates || start_on_floor;
-  }
-};
 
 struct ControllerSettings {
   FeedforwardMends mends;            // legacy: none

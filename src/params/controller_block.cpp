@@ -48,6 +48,23 @@ std::optional<LegComplianceSettings> compliance(const nlohmann::json& c, const j
   return l;
 }
 
+// "feedforward_mended": true (all of them) and "feedforward_mends": [names]
+std::optional<FeedforwardMends> mends(const nlohmann::json& c, const jf::Where& where) {
+  const std::optional<bool> all = flag(c, where, "feedforward_mended");
+  const nlohmann::json* named = jf::find(c, "feedforward_mends");
+  if (!all && !named) return std::nullopt;
+  FeedforwardMends m = all.value_or(false) ? FeedforwardMends::all() : FeedforwardMends{};
+  if (named) {
+    const jf::Where w = where / "feedforward_mends";
+    const nlohmann::json& list = jf::array(*named, w);
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string name = jf::string(list[i], w[i]);
+      if (!set_mend(name, m)) jf::fail(w[i], "'" + name + "' is not a feed-forward mend");
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 ControllerBlock controller_block_from_json(const nlohmann::json& c, const jf::Where& where,
@@ -56,18 +73,18 @@ ControllerBlock controller_block_from_json(const nlohmann::json& c, const jf::Wh
   ControllerBlock b;
   b.kt = number(c, where, "kt", 1.0, kMaxKt);
   b.heading_gain = number(c, where, "heading_gain", 0.0, kMaxHeadingGain);
-  b.feedforward_mended = flag(c, where, "feedforward_mended");
+  b.mends = mends(c, where);
   b.compliance = compliance(c, where);
   b.flat_stance_foot = flag(c, where, "flat_stance_foot");
   b.extension_holds_swing_hip = flag(c, where, "extension_holds_swing_hip");
   b.stance_height_servo = number(c, where, "stance_height_servo", 0.0, 1.0);
   b.quadratic_target = flag(c, where, "quadratic_target");
   if (others == OtherFields::kRefused)
-    jf::known_fields(
-        c, where,
-        {"kt", "heading_gain", "feedforward_mended", "compliance", "compliance_swing_leg_only",
-         "compliance_touchdown_s", "compliance_before_touchdown_m", "flat_stance_foot",
-         "extension_holds_swing_hip", "stance_height_servo", "quadratic_target"});
+    jf::known_fields(c, where,
+                     {"kt", "heading_gain", "feedforward_mended", "feedforward_mends", "compliance",
+                      "compliance_swing_leg_only", "compliance_touchdown_s",
+                      "compliance_before_touchdown_m", "flat_stance_foot",
+                      "extension_holds_swing_hip", "stance_height_servo", "quadratic_target"});
   return b;
 }
 
@@ -76,7 +93,10 @@ nlohmann::json to_json(const ControllerBlock& b) {
   if (b.kt) j["kt"] = *b.kt;
   if (b.heading_gain) j["heading_gain"] = *b.heading_gain;
   // the research settings only when on
-  if (b.feedforward_mended.value_or(false)) j["feedforward_mended"] = true;
+  if (b.mends && *b.mends == FeedforwardMends::all())
+    j["feedforward_mended"] = true;
+  else if (b.mends && b.mends->any())
+    j["feedforward_mends"] = names_of(*b.mends);
   if (b.compliance && b.compliance->enabled()) {
     const LegComplianceSettings& l = *b.compliance;
     j["compliance"] = {l.hip, l.knee, l.ankle, l.torque_time_constant};
@@ -96,7 +116,7 @@ ControllerBlock controller_block_of(const RolloutOptions& rollout) {
   ControllerBlock b;
   b.kt = rollout.gains.kt;
   b.heading_gain = c.heading_gain;
-  b.feedforward_mended = c.mends.any();
+  b.mends = c.mends;
   b.compliance = rollout.compliance;
   b.flat_stance_foot = c.flat_stance_foot;
   b.extension_holds_swing_hip = c.extension_holds_swing_hip;
@@ -107,7 +127,7 @@ ControllerBlock controller_block_of(const RolloutOptions& rollout) {
 
 void apply_controller_block(const ControllerBlock& b, RolloutOptions& rollout) {
   ControllerSettings& c = rollout.controller;
-  c.mends = b.feedforward_mended.value_or(false) ? FeedforwardMends::all() : FeedforwardMends{};
+  c.mends = b.mends.value_or(FeedforwardMends{});
   if (b.kt) rollout.gains = TrackingGains::critically_damped(*b.kt);
   if (b.heading_gain) c.heading_gain = *b.heading_gain;
   if (b.compliance) rollout.compliance = *b.compliance;

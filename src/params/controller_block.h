@@ -3,7 +3,8 @@
 // tuned under Kt 400 means nothing under Kt 120, so the commands that load one apply its block.
 //
 // JSON (every field optional; absent: the setting's default):
-//   {"kt": 1/s² in [1, 1e4], "heading_gain": per rad in [0, 10], "feedforward_mended": bool,
+//   {"kt": 1/s² in [1, 1e4], "heading_gain": per rad in [0, 10],
+//    "feedforward_mended": bool (every mend), "feedforward_mends": [names] (these mends),
 //    "compliance": [hip, knee, ankle kg m² in [0, 1e4], T s in [0.001, 10]],
 //    "compliance_swing_leg_only": bool, "compliance_touchdown_s": s in [0, 1],
 //    "compliance_before_touchdown_m": m in [0, 0.1],
@@ -23,8 +24,8 @@ namespace kw {
 struct ControllerBlock {
   std::optional<double> kt = std::nullopt;  // tracking stiffness Kt, 1/s² (TrackingGains)
   std::optional<double> heading_gain = std::nullopt;  // ControllerSettings::heading_gain
-  // FeedforwardMends::all() (true) or none (false, as absent)
-  std::optional<bool> feedforward_mended = std::nullopt;
+  // the feed-forward mends on (absent: none)
+  std::optional<FeedforwardMends> mends = std::nullopt;
   // legs on the floor compliant (rollout/leg_compliance.h)
   std::optional<LegComplianceSettings> compliance = std::nullopt;
   // the stance and extension settings of ControllerSettings (docs/walking.md, "Loaded legs")
@@ -50,7 +51,7 @@ nlohmann::json to_json(const ControllerBlock& block);
 
 // The block `rollout` runs under, every field as to_json() writes it.
 ControllerBlock controller_block_of(const RolloutOptions& rollout);
-// Each setting the block names onto `rollout`; the mends are all or none (absent: none).
+// Each setting the block names onto `rollout` (absent mends: none).
 void apply_controller_block(const ControllerBlock& block, RolloutOptions& rollout);
 
 }  // namespace kw

@@ -60,6 +60,25 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
   EXPECT_EQ(to_json(controller_block_of(rollout)), j);
 }
 
+// a θ tuned under one mend must come back under that mend alone, not all of them
+TEST(ControllerBlock, SingleMendsAreNamed) {
+  const json j = {{"feedforward_mends", {"extension_rates"}}, {"quadratic_target", true}};
+  const ControllerBlock b = controller_block_from_json(j, kWhere, OtherFields::kRefused);
+  EXPECT_EQ(to_json(b), j);
+  RolloutOptions rollout;
+  apply_controller_block(b, rollout);
+  EXPECT_TRUE(rollout.controller.mends.extension_rates);
+  EXPECT_FALSE(rollout.controller.mends.first_frame_rates);
+  EXPECT_FALSE(rollout.controller.mends.stance_foot_weight);
+  EXPECT_TRUE(rollout.quadratic_target);
+  EXPECT_EQ(to_json(controller_block_of(rollout)), (json{{"feedforward_mends", {"extension_rates"}},
+                                                         {"heading_gain", 0.0},
+                                                         {"kt", 120.0},
+                                                         {"quadratic_target", true}}));
+  EXPECT_THAT(error_of({{"feedforward_mends", {"extension_rate"}}}),
+              HasSubstr("controller.feedforward_mends[0]: 'extension_rate' is not a feed-forward"));
+}
+
 TEST(ControllerBlock, AbsentSettingsKeepTheirDefaults) {
   RolloutOptions rollout;
   apply_controller_block(ControllerBlock{.heading_gain = 0.2}, rollout);
