@@ -36,7 +36,8 @@ struct TuneArgs {
   double half_seconds = 10.0;  // the evaluation's halves (10 s: the paper's 20 s)
   // also score θ on the training suite (robustness/training_suite.h): offsets, pushes, frictions
   bool training_suite = false;
-  TrainingPushes training_pushes;  // its push forces and phases
+  TrainingPushes training_pushes;     // its push forces and phases
+  double training_peak_torque = 0.0;  // N m: its plain walk's peak torque scored above this
 };
 
 // the references θ is scored on: the one of the walk options, then P + each --also offset
@@ -100,7 +101,8 @@ void run_tune(const TuneArgs& a) {
     double E = 0.0;
     for (const auto& ref : references)
       E += evaluate_objective(w.skeleton, w.model.get(), *ref, theta, objective).E;
-    if (!training.empty()) E += training_suite_score(suite, training, theta);
+    if (!training.empty())
+      E += training_suite_score(suite, training, theta, a.training_peak_torque);
     return E;
   };
   Cmaes cma = make_cmaes(w.theta, a);
@@ -131,6 +133,7 @@ void run_tune(const TuneArgs& a) {
   if (a.training_suite) {
     file.record["training_pushes_N"] = a.training_pushes.forces_n;
     file.record["training_phases"] = a.training_pushes.phases;
+    if (a.training_peak_torque > 0) file.record["training_peak_torque_nm"] = a.training_peak_torque;
   }
   write_theta_file(a.out, file);
   std::printf("%s\n", to_json(file).dump().c_str());
@@ -160,6 +163,10 @@ void add_tune_command(CLI::App& app) {
                   "the training suite's push forces, N (default 150; e.g. 150,250)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--training-peak-torque", args->training_peak_torque,
+                  "score the training suite's plain walk 5 per N m its peak joint torque exceeds "
+                  "this (default 0: off)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--training-phases", args->training_pushes.phases,
                   "the step phases its pushes start at (default 0.1,0.6)")
       ->delimiter(',')

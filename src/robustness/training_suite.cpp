@@ -30,11 +30,13 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes) {
 }
 
 double training_suite_score(const SuiteWorld& world, const std::vector<SuiteCase>& cases,
-                            const Theta& theta) {
+                            const Theta& theta, double base_peak_torque_nm) {
   double score = 0.0;
   for (const SuiteCase& c : cases) {
     const CaseResult r = run_suite_case(world, c, &theta);
     if (r.fell) score += 1000.0 * (1.0 + (1.0 - r.walked_s / std::max(r.length_s, 1e-9)));
+    if (base_peak_torque_nm > 0.0 && c.group == "base")
+      score += kPeakTorqueScore * std::max(0.0, r.peak_torque_nm - base_peak_torque_nm);
   }
   return score;
 }

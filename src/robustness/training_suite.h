@@ -24,8 +24,12 @@ struct TrainingPushes {
 std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {});
 
 // Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 0 for a case walked
-// to its end: below 1000 only if every case walks; each case walked with `theta`.
+// to its end: below 1000 only if every case walks; each case walked with `theta`. With
+// `base_peak_torque_nm` > 0 the plain walk also scores kPeakTorqueScore per N·m its peak joint
+// torque exceeds that (issue 17's 400 N·m): once every case walks, the search is still pulled
+// toward the torques a person's joints give.
+inline constexpr double kPeakTorqueScore = 5.0;  // per N·m: 100 N·m over weighs half a fall
 double training_suite_score(const SuiteWorld& world, const std::vector<SuiteCase>& cases,
-                            const Theta& theta);
+                            const Theta& theta, double base_peak_torque_nm = 0.0);
 
 }  // namespace kw

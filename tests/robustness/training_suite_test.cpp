@@ -70,6 +70,14 @@ TEST(TrainingSuite, AFallScoresOverAThousandAWalkedCaseNothing) {
   const double fell = training_suite_score(w, {walk}, Theta::from_array({}));
   EXPECT_GT(fell, 1000.0);
   EXPECT_LT(fell, 2000.0);
+  // the plain walk's peak torque above a bound scores 5 per N·m, under it nothing
+  walk.length_s = 2.0;
+  const Theta baseline = baseline_theta();
+  const double peak = run_suite_case(w, walk, &baseline).peak_torque_nm;
+  ASSERT_GT(peak, 100.0);
+  EXPECT_NEAR(training_suite_score(w, {walk}, baseline_theta(), 100.0),
+              kPeakTorqueScore * (peak - 100.0), 1e-9);
+  EXPECT_EQ(training_suite_score(w, {walk}, baseline_theta(), peak + 1.0), 0.0);
 }
 
 }  // namespace
