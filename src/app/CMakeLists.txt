@@ -21,7 +21,7 @@ target_link_libraries(kinectwalker PRIVATE kw_app_common kw_dynamics kw_render k
 
 set(offline_commands
     compare_command.cpp optimize_command.cpp refine_command.cpp report_command.cpp
-    robustness_command.cpp tune_command.cpp)
+    robustness_command.cpp stand_command.cpp tune_command.cpp)
 add_executable(kinectwalker-offline offline_main.cpp offline_setup.cpp ${offline_commands})
 target_compile_options(kinectwalker-offline PRIVATE -Wall -Wextra)
 target_compile_definitions(kinectwalker-offline PRIVATE KW_DATA_DIR="${KW_DATA_DIR}")

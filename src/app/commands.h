@@ -12,6 +12,7 @@ void add_demo_command(CLI::App& app);
 void add_base_walk_command(CLI::App& app);
 void add_walk_command(CLI::App& app);
 void add_robustness_command(CLI::App& app);
+void add_stand_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);

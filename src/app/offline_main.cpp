@@ -9,6 +9,7 @@ namespace {
 void add_offline_commands(CLI::App& app) {
   using namespace kw::app;
   add_robustness_command(app);
+  add_stand_command(app);
   add_tune_command(app);
   add_optimize_command(app);
   add_refine_command(app);

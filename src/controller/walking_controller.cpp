@@ -14,12 +14,6 @@ namespace {
 
 const Leg kLegs[2] = {kLeftLeg, kRightLeg};
 
-// the local rotation that gives `body` the world orientation `desired` under a parent whose
-// world orientation is `parent_world`
-void set_world(Pose& pose, int body, const Quat& parent_world, const Quat& desired) {
-  pose.rotations[body] = (parent_world.conjugate() * desired).normalized();
-}
-
 }  // namespace
 
 int swing_side(StepType type) {
@@ -233,8 +227,8 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   if (swing < 0) {
     // double support: both feet settle to their reference orientation
     for (const Leg& leg : kLegs)
-      set_world(target, leg.foot, sim.global.orientations[leg.shin],
-                sim.global.orientations[leg.foot].slerp(g, tg.orientations[leg.foot]));
+      set_world_orientation(target, leg.foot, sim.global.orientations[leg.shin],
+                            sim.global.orientations[leg.foot].slerp(g, tg.orientations[leg.foot]));
     status_.swing_lift = 0.0;
     return;
   }
@@ -244,8 +238,9 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   // under the reference pelvis, so the stance hip servoes the unactuated pelvis to the reference
   // pelvis orientation
   const double w_stance_hip = settings_.stance_hip_ramp ? h : 1.0;
-  set_world(target, st.thigh, tg.orientations[kPelvis],
-            tg.orientations[st.thigh].slerp(w_stance_hip, sim.global.orientations[st.thigh]));
+  set_world_orientation(
+      target, st.thigh, tg.orientations[kPelvis],
+      tg.orientations[st.thigh].slerp(w_stance_hip, sim.global.orientations[st.thigh]));
 
   // 3. swing hip, the balance rule: foot placement from the velocity and position errors. The
   // thigh's world orientation is realised under the simulated pelvis, so a tilting pelvis does
@@ -259,7 +254,7 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   // without moving sideways; the next stance foot carries the walk round
   const Quat twist(Eigen::AngleAxisd(h * turn, tg.orientations[sw.thigh] * -Vec3::UnitZ()));
   const Quat swing_thigh = r_cor * r_sag * twist * tg.orientations[sw.thigh];
-  set_world(target, sw.thigh, sim.global.orientations[kPelvis], swing_thigh);
+  set_world_orientation(target, sw.thigh, sim.global.orientations[kPelvis], swing_thigh);
 
   // 1. stance foot toward its reference orientation; 6. stance ankle feedback on top; realised
   // under a shin halfway between the simulated and the reference one: under the reference shin
@@ -273,10 +268,10 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const Quat stance_foot = exp_rotation(s * th.stance_vel * tilt_axis(dv_h)) *
                            exp_rotation(s * th.stance_pos * tilt_axis(dd_h)) *
                            sim.global.orientations[st.foot].slerp(g, stance_aim);
-  set_world(target, st.foot,
-            sim.global.orientations[st.shin].slerp(settings_.stance_ankle_shin_blend,
-                                                   tg.orientations[st.shin]),
-            stance_foot);
+  set_world_orientation(target, st.foot,
+                        sim.global.orientations[st.shin].slerp(settings_.stance_ankle_shin_blend,
+                                                               tg.orientations[st.shin]),
+                        stance_foot);
 
   // the swing foot keeps its reference orientation in the world, under the shin the swing hip
   // and knee targets will give
@@ -291,7 +286,7 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
                               (touchdown_lead_ref_ - touchdown_lead_sim_) * tilt_axis(f)) *
                  swing_foot;
   }
-  set_world(target, sw.foot, swing_thigh * target.rotations[sw.shin], swing_foot);
+  set_world_orientation(target, sw.foot, swing_thigh * target.rotations[sw.shin], swing_foot);
 
   // from here on the target pose hangs from the simulated pelvis
   target.root_position = sim.global.positions[kPelvis];

@@ -28,6 +28,13 @@ double hinge_angle(const Quat& q, const Vec3& axis);
 // replaces every hinge's rotation by its twist about the hinge axis
 void project_to_hinges(const Skeleton& skeleton, Pose& pose);
 
+// Sets `body`'s local rotation so that its world orientation is `desired` under a parent whose
+// world orientation is `parent_world` (the feedback rules' targets, docs/design.md §5).
+inline void set_world_orientation(Pose& pose, int body, const Quat& parent_world,
+                                  const Quat& desired) {
+  pose.rotations[body] = (parent_world.conjugate() * desired).normalized();
+}
+
 // Interpolation: root position linear, rotations by slerp (shortest path), 0 <= t <= 1.
 Pose interpolate(const Pose& a, const Pose& b, double t);
 

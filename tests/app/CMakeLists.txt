@@ -172,6 +172,18 @@ add_test(NAME cli.shipped_landing_leg_theta_yields_before_touchdown
   COMMAND kinectwalker walk --theta ${PROJECT_SOURCE_DIR}/data/theta/landing_leg_yields.json --seconds 1 --json)
 set_tests_properties(cli.shipped_landing_leg_theta_yields_before_touchdown PROPERTIES
   PASS_REGULAR_EXPRESSION "\"compliance_before_touchdown_m\":0\.01,\"compliance_swing_leg_only\":true")
+add_test(NAME cli.quadratic_target_is_recorded
+  COMMAND kinectwalker walk --quadratic-target --seconds 1 --json)
+set_tests_properties(cli.quadratic_target_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"quadratic_target\":true")
+add_test(NAME cli.single_mend_is_recorded_by_name
+  COMMAND kinectwalker walk --controller extension_rates --seconds 1 --json)
+set_tests_properties(cli.single_mend_is_recorded_by_name PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"feedforward_mends\":\\[\"extension_rates\"\\]")
+add_test(NAME cli.stand_reports_the_largest_push_per_direction
+  COMMAND kinectwalker-offline stand --seconds 1 --threads 2 --json)
+set_tests_properties(cli.stand_reports_the_largest_push_per_direction PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"max_push_N\":\\{\"back\":[0-9.]+,\"forward\":[0-9.]+,\"left\":[0-9.]+,\"right\":[0-9.]+\\}")
 add_test(NAME cli.bad_compliance_is_an_error COMMAND kinectwalker walk --compliance 1,-2,3 --seconds 1)
 set_tests_properties(cli.bad_compliance_is_an_error PROPERTIES WILL_FAIL TRUE)
 # Two programs (src/app/CMakeLists.txt): the runtime one has no offline command, the offline one
