@@ -1,10 +1,12 @@
-// kinectwalker stand [--theta FILE] [--seconds S] [--kt K] [--threads N] [--json]
+// kinectwalker stand [--theta FILE] [--seconds S] [--kt K] [--shin-blend B] [--hip-weight W]
+//                    [--threads N] [--json]
 // Standing before walking (rollout/standing.h; docs/walking.md, "Standing"): the standing pose
 // held still for S seconds (default 60), then chest pushes of 50–350 N × 0.2 s in each direction,
 // each on a fresh stand, with the largest survived per direction.
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
@@ -19,6 +21,8 @@ namespace {
 struct StandArgs {
   WalkArgs walk;
   int threads = 0;
+  std::optional<double> shin_blend;  // StandingOptions::shin_blend (default: the walk's)
+  double hip_weight = 1.0;           // StandingOptions::hip_weight
 };
 
 struct PushRun {
@@ -69,6 +73,8 @@ void run_stand(const StandArgs& a) {
   o.gains = w.rollout.gains;
   o.hybrid = w.rollout.hybrid;
   o.fall = w.rollout.fall;
+  o.shin_blend = a.shin_blend.value_or(w.rollout.controller.stance_ankle_shin_blend);
+  o.hip_weight = a.hip_weight;
   const Pose pose = standing_pose(w.skeleton);
   const StandingResult still = run_standing(w.skeleton, w.model.get(), pose, w.theta, o);
   const std::vector<PushRun> pushes = run_pushes(w, pose, o, a.threads);
@@ -87,6 +93,8 @@ void run_stand(const StandArgs& a) {
   j["pushes"] = list;
   j["max_push_N"] = max_push;
   j["push_duration_s"] = kPushSeconds;
+  j["shin_blend"] = o.shin_blend;
+  j["hip_weight"] = o.hip_weight;
   j["theta_file"] =
       a.walk.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.theta_file);
   j["controller"] = to_json(controller_block_of(w.rollout));
@@ -117,6 +125,14 @@ void add_stand_command(CLI::App& app) {
   add_walk_options(cmd, args->walk);
   cmd->add_option("--seconds", args->walk.seconds, "seconds to stand still (default 60)");
   cmd->add_option("--threads", args->threads, "push runs in parallel (default: every core)");
+  cmd->add_option("--shin-blend", args->shin_blend,
+                  "the feet realised under a shin this far from the simulated toward the target "
+                  "one (default: the walk's 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--hip-weight", args->hip_weight,
+                  "rule 2's weight: 1 (the walk's) the hips servo the pelvis alone, 0 they hold "
+                  "the thighs at their target (default 1)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--json", args->walk.json, "print only the JSON line");
   cmd->callback([args] { run_stand(*args); });
 }

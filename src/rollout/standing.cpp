@@ -18,18 +18,22 @@ Vec3 support_centre(const GlobalPose& g) {
 
 // the pose to track this frame: `pose` with both stance rules on both legs
 Pose balanced_target(const Pose& pose, const GlobalPose& want, const GlobalPose& sim,
-                     const Theta& theta, const Vec3& drift, const Vec3& velocity) {
+                     const Theta& theta, const StandingOptions& o, const Vec3& drift,
+                     const Vec3& velocity) {
   Pose target = pose;
   // rule 6: the feet tilt toward the drift and the velocity, so the ankles push the CM back
   const Quat tilt = exp_rotation(theta.stance_vel * tilt_axis(velocity)) *
                     exp_rotation(theta.stance_pos * tilt_axis(drift));
   for (const Leg& leg : {kLeftLeg, kRightLeg}) {
-    // rule 2: the thigh stays where it is under the upright pelvis, so the hip servoes the pelvis
-    set_world_orientation(target, leg.thigh, want.orientations[kPelvis],
-                          sim.orientations[leg.thigh]);
-    set_world_orientation(target, leg.foot,
-                          sim.orientations[leg.shin].slerp(0.5, want.orientations[leg.shin]),
-                          tilt * want.orientations[leg.foot]);
+    // rule 2: the thigh (at hip_weight 1) stays where it is under the upright pelvis, so the
+    // hip servoes the pelvis
+    set_world_orientation(
+        target, leg.thigh, want.orientations[kPelvis],
+        want.orientations[leg.thigh].slerp(o.hip_weight, sim.orientations[leg.thigh]));
+    set_world_orientation(
+        target, leg.foot,
+        sim.orientations[leg.shin].slerp(o.shin_blend, want.orientations[leg.shin]),
+        tilt * want.orientations[leg.foot]);
   }
   return target;
 }
@@ -65,7 +69,7 @@ StandingResult run_standing(const Skeleton& skeleton, const mjModel* model, cons
     cm_prev = cm;
     const Vec3 drift = cm - support_centre(g) - offset0;
     const TrackingTarget target =
-        static_tracking_target(balanced_target(pose, want, g, theta, drift, velocity));
+        static_tracking_target(balanced_target(pose, want, g, theta, o, drift, velocity));
     for (int s = 0; s < substeps; ++s) {
       mjData* d = sim.data();
       const bool pushing = o.push.acting(d->time);

@@ -23,6 +23,12 @@ struct StandingOptions {
   HybridDynamicsOptions hybrid = default_hybrid_dynamics_options();
   FallOptions fall = default_fall_options();
   PushSchedule push;  // at the chest; none by default
+  // the feet's targets are realised under a shin this far from the simulated toward the target
+  // one (ControllerSettings::stance_ankle_shin_blend, the walk's 0.5)
+  double shin_blend = 0.5;
+  // rule 2's weight: the thigh's world target moves this far from the target toward the
+  // simulated thigh (1: the walk's, the hip servoes the pelvis alone)
+  double hip_weight = 1.0;
 };
 
 struct StandingResult {
