@@ -4,22 +4,15 @@
 
 #include <gtest/gtest.h>
 
-#include "character/character.h"
-#include "character/mjcf.h"
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
-#include "sim/mujoco_model.h"
+#include "sim/sim_world.h"
 
 namespace kw {
 namespace {
 
-struct World {
-  Skeleton sk = make_character();
-  ModelPtr model = load_model(make_mjcf(sk));
-};
-
-World& world() {
-  static World w;
+const test::SimWorld& world() {
+  static const test::SimWorld w;
   return w;
 }
 
