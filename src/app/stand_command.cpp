@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
@@ -80,11 +81,12 @@ void run_stand(const StandArgs& a) {
   const std::vector<PushRun> pushes = run_pushes(w, pose, o, a.threads);
   nlohmann::json j = result_json(still);
   nlohmann::json max_push = nlohmann::json::object(), list = nlohmann::json::array();
+  std::set<std::string> fallen;  // directions where a force of the sweep (ascending) fell
   for (const PushRun& p : pushes) {
     // the largest force that it and every smaller one of the sweep survived
     if (!max_push.contains(p.direction)) max_push[p.direction] = 0.0;
-    const bool all_below = max_push[p.direction].get<double>() == p.force_n - kPushForcesN[0];
-    if (!p.result.fell && all_below) max_push[p.direction] = p.force_n;
+    if (p.result.fell) fallen.insert(p.direction);
+    if (!fallen.contains(p.direction)) max_push[p.direction] = p.force_n;
     nlohmann::json e = result_json(p.result);
     e["direction"] = p.direction;
     e["force_N"] = p.force_n;

@@ -20,6 +20,8 @@ struct PushSchedule {
   bool active() const { return force_n != 0.0; }
   // whether a push acts at time t
   bool acting(double t) const;
+  // the force at the chest at time t (zero between pushes)
+  Vec3 force_at(double t) const { return acting(t) ? Vec3(force_n * direction) : Vec3::Zero(); }
 };
 
 // "FORCE_N,DURATION_S,EVERY_S" (the command line's --push); direction separately

@@ -72,9 +72,8 @@ StandingResult run_standing(const Skeleton& skeleton, const mjModel* model, cons
         static_tracking_target(balanced_target(pose, want, g, theta, o, drift, velocity));
     for (int s = 0; s < substeps; ++s) {
       mjData* d = sim.data();
-      const bool pushing = o.push.acting(d->time);
-      for (int i = 0; i < 3; ++i)
-        d->xfrc_applied[6 * chest + i] = pushing ? o.push.force_n * o.push.direction[i] : 0.0;
+      const Vec3 push = o.push.force_at(d->time);
+      for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * chest + i] = push[i];
       desired_accelerations(sim, target, o.gains, qacc);
       r.torque_limit_hits += dynamics.step(sim, qacc).torque_limit_hits;
       r.peak_torque_nm = std::max(r.peak_torque_nm, dynamics.torques().cwiseAbs().maxCoeff());

@@ -117,12 +117,9 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
     advance_tracking_target(tracking, s * model_->opt.timestep, options_.quadratic_target, moved_);
     // a named perturbation: a push at the chest, or nothing
     mjData* d = sim_.data();
-    const bool pushing = options_.push.acting(d->time);
-    const bool pushed = d->time < push_until_s_;
-    for (int i = 0; i < 3; ++i)
-      d->xfrc_applied[6 * chest_ + i] =
-          (pushing ? options_.push.force_n * options_.push.direction[i] : 0.0) +
-          (pushed ? push_force_[i] : 0.0);
+    const Vec3 push = options_.push.force_at(d->time) +
+                      (d->time < push_until_s_ ? push_force_ : Vec3(Vec3::Zero()));
+    for (int i = 0; i < 3; ++i) d->xfrc_applied[6 * chest_ + i] = push[i];
     if (mid_frame && s == substeps / 2) mid_frame();
     desired_accelerations(sim_, moved_, options_.gains, qacc_);
     const bool compliant = options_.compliance.enabled();
