@@ -10,6 +10,7 @@ namespace kw::app {
 SuiteWorld make_suite_world(WalkSetup& w, const WalkArgs& a) {
   SuiteWorld world;
   world.skeleton = w.skeleton;
+  world.world = w.world;
   world.model = std::move(w.model);
   world.reference = w.reference;
   world.base_walk = load_base_walk(world.skeleton, a.reference);

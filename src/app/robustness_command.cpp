@@ -72,6 +72,7 @@ void run_robustness(const RobustnessArgs& a) {
       a.walk.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.theta_file);
   j["params"] = a.walk.params.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.params);
   j["controller"] = to_json(controller_block_of(w.rollout));
+  j["floor"] = floor_json(world.world);
   std::cout << j.dump() << "\n";
 }
 

@@ -38,6 +38,7 @@ struct TuneArgs {
   bool training_suite = false;
   TrainingPushes training_pushes;     // its push forces and phases
   double training_peak_torque = 0.0;  // N m: its plain walk's peak torque scored above this
+  double training_flight = 0.0;       // per percent of a walked case's steps in the air
 };
 
 // the references θ is scored on: the one of the walk options, then P + each --also offset
@@ -102,7 +103,7 @@ void run_tune(const TuneArgs& a) {
     for (const auto& ref : references)
       E += evaluate_objective(w.skeleton, w.model.get(), *ref, theta, objective).E;
     if (!training.empty())
-      E += training_suite_score(suite, training, theta, a.training_peak_torque);
+      E += training_suite_score(suite, training, theta, a.training_peak_torque, a.training_flight);
     return E;
   };
   Cmaes cma = make_cmaes(w.theta, a);
@@ -134,6 +135,7 @@ void run_tune(const TuneArgs& a) {
     file.record["training_pushes_N"] = a.training_pushes.forces_n;
     file.record["training_phases"] = a.training_pushes.phases;
     if (a.training_peak_torque > 0) file.record["training_peak_torque_nm"] = a.training_peak_torque;
+    if (a.training_flight > 0) file.record["training_flight_score"] = a.training_flight;
   }
   write_theta_file(a.out, file);
   std::printf("%s\n", to_json(file).dump().c_str());
@@ -166,6 +168,10 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--training-peak-torque", args->training_peak_torque,
                   "score the training suite's plain walk 5 per N m its peak joint torque exceeds "
                   "this (default 0: off)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--training-flight", args->training_flight,
+                  "score every training case walked this per percent of its steps with neither "
+                  "foot on the floor (default 0: off)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--training-phases", args->training_pushes.phases,
                   "the step phases its pushes start at (default 0.1,0.6)")

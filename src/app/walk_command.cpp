@@ -93,11 +93,13 @@ void add_walk_context(nlohmann::json& j, const WalkOutcome& o, const WalkSetup& 
   j["P"] = {w.p.x, w.p.y, w.p.z};
   j["theta"] = to_json(w.theta);
   j["controller"] = to_json(controller_block_of(w.rollout));
+  j["floor"] = floor_json(w.world);
   if (!a.params.empty()) j["params"] = a.params;
   if (w.rollout.push.active())
     j["push"] = {{"force_n", w.rollout.push.force_n},
                  {"duration_s", w.rollout.push.duration_s},
                  {"every_s", w.rollout.push.every_s},
+                 {"first_s", w.rollout.push.first_s},
                  {"direction", {w.rollout.push.direction.x(), w.rollout.push.direction.y()}}};
 }
 

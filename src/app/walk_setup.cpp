@@ -22,13 +22,19 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "parameter table (kw optimize): θ blended for --P from its nearest points");
   cmd->add_flag("--baseline", a.baseline, "the hand-tuned baseline θ (default)");
   cmd->add_flag("--mirror", a.mirror, "walk the mirrored reference");
-  cmd->add_option("--push", a.push, "push at the chest: FORCE_N,DURATION_S,EVERY_S (first at 2 s)");
+  cmd->add_option(
+      "--push", a.push,
+      "push at the chest: FORCE_N,DURATION_S,EVERY_S[,FIRST_S] (first at 2 s unless given)");
   cmd->add_option("--push-dir", a.push_dir, "push direction x,y: forward, left (default 0,1)");
   cmd->add_option("--kt", a.kt,
                   "joint tracking stiffness Kt, 1/s² (default: the θ file's, else 120)");
   cmd->add_option("--heading-gain", a.heading_gain,
                   "swing-hip turn toward the start heading, per rad of yaw error (default: the θ "
                   "file's, else 0)");
+  cmd->add_option("--friction", a.friction,
+                  "sliding friction of the floor and every geom (default 1)");
+  cmd->add_option("--contact-stiffness", a.contact_stiffness,
+                  "contact stiffness as a factor on the default (time constant 0.02 s / sqrt(F))");
   cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 2000)");
   cmd->add_option("--controller", a.controller,
                   "legacy (today's default), mended (every feed-forward mend of docs/walking.md) "
@@ -142,7 +148,19 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   WalkSetup w;
   w.skeleton = make_character();
   std::string warning;
-  w.model = load_model(make_mjcf(w.skeleton), &warning);
+  w.world = default_mjcf_options();
+  if (a.friction) {
+    if (!(*a.friction > 0.0 && *a.friction < 100.0))
+      throw InputError("--friction", 0, "need 0 < friction < 100");
+    w.world.friction = *a.friction;
+  }
+  if (a.contact_stiffness) {
+    if (!(*a.contact_stiffness > 0.0 && *a.contact_stiffness <= 100.0))
+      throw InputError("--contact-stiffness", 0, "need 0 < factor <= 100");
+    // MuJoCo's contact spring is stiffness ∝ 1/timeconst² (damping ratio fixed)
+    w.world.solref_timeconst /= std::sqrt(*a.contact_stiffness);
+  }
+  w.model = load_model(make_mjcf(w.skeleton, w.world), &warning);
   w.p = parse_p(a.p);
   set_reference(a, w);
   const ControllerBlock block = with_overrides(set_theta(a, w), a);
@@ -157,6 +175,10 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   if (!a.controller.empty()) w.rollout.controller.mends = parse_mends(a.controller);
   if (!a.trace.empty()) add_trace(a.trace, w.rollout);
   return w;
+}
+
+nlohmann::json floor_json(const MjcfOptions& world) {
+  return {{"friction", world.friction}, {"contact_time_constant_s", world.solref_timeconst}};
 }
 
 }  // namespace kw::app

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "character/mjcf.h"
 #include "params/controller_block.h"
 #include "params/param_table.h"
 #include "reference/modulated_reference.h"
@@ -39,7 +40,11 @@ struct WalkArgs {
   bool flat_stance_foot = false;
   bool hold_swing_hip = false;
   bool quadratic_target = false;  // RolloutOptions::quadratic_target
-  std::string compliance;  // HIP,KNEE,ANKLE[,T]: legs on the floor compliant (kg m², s)
+  std::string compliance;         // HIP,KNEE,ANKLE[,T]: legs on the floor compliant (kg m², s)
+  // the floor (every geom): sliding friction, and contact stiffness as a factor on MuJoCo's
+  // default (its spring goes as 1/timeconst²); absent: MjcfOptions' defaults
+  std::optional<double> friction;
+  std::optional<double> contact_stiffness;
   bool json = false;
   std::string trace;  // CSV of every 30 Hz frame
 };
@@ -48,6 +53,7 @@ void add_walk_options(CLI::App* cmd, WalkArgs& args);
 
 struct WalkSetup {
   Skeleton skeleton;
+  MjcfOptions world;  // what `model` is compiled from
   ModelPtr model;
   std::shared_ptr<const ReferenceMotion> reference;
   std::string reference_name;
@@ -57,6 +63,9 @@ struct WalkSetup {
 };
 
 WalkSetup make_walk_setup(const WalkArgs& args);
+
+// the floor walked on: {"friction", "contact_time_constant_s"}, as the JSON outputs report it
+nlohmann::json floor_json(const MjcfOptions& world);
 
 // "legacy" (none), "mended" (all) or a comma-separated list of FeedforwardMends' field names;
 // throws InputError naming the unknown one.

@@ -8,6 +8,7 @@
 #include "live/play_session.h"
 #include "motion/retarget.h"
 #include "params/idw.h"
+#include "robustness/step_flight.h"
 #include "robustness/step_torques.h"
 #include "rollout/walker.h"
 
@@ -46,12 +47,15 @@ bool phase_reached(double phase, bool new_step, double previous, double now) {
 // a walk (with a push, or the upper body held still) on the walker until its end or a fall
 void run_walk(const SuiteWorld& w, const SuiteCase& c, const mjModel* model,
               std::shared_ptr<const ReferenceMotion> reference, const Theta& theta, CaseResult& r,
-              StepTorques& torques) {
+              StepTorques& torques, StepFlight& flight) {
   RolloutOptions o = w.rollout;
   o.push = {};  // nothing acts from outside but the case's own push
   o.on_frame = nullptr;
   Walker walker(w.skeleton, model, reference, o);
-  walker.set_step_observer([&torques](const Simulation& sim) { torques.record(sim); });
+  walker.set_step_observer([&torques, &flight](const Simulation& sim) {
+    torques.record(sim);
+    flight.record(sim);
+  });
   if (c.kind == CaseKind::kStillUpperBody) {
     // a person standing: every upper-body joint at the reference's first frame
     const Pose held = reference->frame(0);
@@ -104,7 +108,7 @@ void run_walk(const SuiteWorld& w, const SuiteCase& c, const mjModel* model,
 
 // a performance drives the upper body through the live loop, as `kw play --fast` does
 void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* model, CaseResult& r,
-                     StepTorques& torques) {
+                     StepTorques& torques, StepFlight& flight) {
   FileSource file(c.performance_file, InputFormat::kAuto, false);
   PlayOptions o;
   o.rollout = w.rollout;
@@ -112,7 +116,10 @@ void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* mod
   o.rollout.on_frame = nullptr;
   const ThetaSource theta = w.table ? ThetaSource(w.table) : ThetaSource(w.theta);
   PlaySession session(w.skeleton, model, w.reference, theta, o);
-  session.walker().set_step_observer([&torques](const Simulation& sim) { torques.record(sim); });
+  session.walker().set_step_observer([&torques, &flight](const Simulation& sim) {
+    torques.record(sim);
+    flight.record(sim);
+  });
   r.length_s = file.duration_s();
   for (;;) {
     const PersonFrame* input = file.next();
@@ -149,19 +156,21 @@ CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c, const Theta* 
   const ModelPtr own = case_model(w, c);
   const mjModel* model = own ? own.get() : w.model.get();
   StepTorques torques;
+  StepFlight flight;
   if (c.kind == CaseKind::kPerformance) {
     if (candidate) throw std::invalid_argument("run_suite_case: a performance case takes no θ");
-    run_performance(w, c, model, r, torques);
+    run_performance(w, c, model, r, torques, flight);
   } else {
     const bool offset = c.p_offset.x != 0.0 || c.p_offset.y != 0.0 || c.p_offset.z != 0.0;
     const Theta theta = candidate           ? *candidate
                         : w.table && offset ? blend_theta(*w.table, p)
                                             : w.theta;
-    run_walk(w, c, model, case_reference(w, c, p), theta, r, torques);
+    run_walk(w, c, model, case_reference(w, c, p), theta, r, torques, flight);
   }
   r.peak_torque_nm = torques.peak();
   r.p99_torque_nm = torques.p99();
   r.step_torques = torques.step_maxima();
+  r.airborne_share = flight.share();
   return r;
 }
 

@@ -47,6 +47,7 @@ struct CaseResult {
   double p99_torque_nm = 0.0;   // 99th percentile over the steps of each step's largest |τ|
   long torque_limit_hits = 0;   // joint-steps clamped at the torque limit
   double push_start_s = -1.0;   // push cases: simulated time the push began (-1: never)
+  double airborne_share = 0.0;  // share of the steps with neither foot on the floor
   // each 900 Hz step's largest |τ| (the suite pools them); not printed
   std::vector<double> step_torques;
 };

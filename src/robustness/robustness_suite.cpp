@@ -76,7 +76,8 @@ nlohmann::json suite_json(const SuiteSummary& s) {
                         {"skipped", r.skipped},
                         {"peak_torque_nm", r.peak_torque_nm},
                         {"p99_torque_nm", r.p99_torque_nm},
-                        {"torque_limit_hits", r.torque_limit_hits}};
+                        {"torque_limit_hits", r.torque_limit_hits},
+                        {"airborne_share", r.airborne_share}};
     if (r.skipped) c["skip_reason"] = r.skip_reason;
     if (r.group == "push")
       c["push_start_s"] = r.push_start_s >= 0.0 ? nlohmann::json(r.push_start_s) : nullptr;

@@ -30,13 +30,14 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes) {
 }
 
 double training_suite_score(const SuiteWorld& world, const std::vector<SuiteCase>& cases,
-                            const Theta& theta, double base_peak_torque_nm) {
+                            const Theta& theta, double base_peak_torque_nm, double flight_score) {
   double score = 0.0;
   for (const SuiteCase& c : cases) {
     const CaseResult r = run_suite_case(world, c, &theta);
     if (r.fell) score += 1000.0 * (1.0 + (1.0 - r.walked_s / std::max(r.length_s, 1e-9)));
     if (base_peak_torque_nm > 0.0 && c.group == "base")
       score += kPeakTorqueScore * std::max(0.0, r.peak_torque_nm - base_peak_torque_nm);
+    if (!r.fell) score += flight_score * 100.0 * r.airborne_share;
   }
   return score;
 }

@@ -28,8 +28,11 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {});
 // `base_peak_torque_nm` > 0 the plain walk also scores kPeakTorqueScore per N·m its peak joint
 // torque exceeds that (issue 17's 400 N·m): once every case walks, the search is still pulled
 // toward the torques a person's joints give.
+// With `flight_score` > 0 every case walked also scores that per percent of its steps in the air
+// (StepFlight): a walk has no flight, and a search that can survive by bouncing will.
 inline constexpr double kPeakTorqueScore = 5.0;  // per N·m: 100 N·m over weighs half a fall
 double training_suite_score(const SuiteWorld& world, const std::vector<SuiteCase>& cases,
-                            const Theta& theta, double base_peak_torque_nm = 0.0);
+                            const Theta& theta, double base_peak_torque_nm = 0.0,
+                            double flight_score = 0.0);
 
 }  // namespace kw

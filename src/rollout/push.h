@@ -24,7 +24,8 @@ struct PushSchedule {
   Vec3 force_at(double t) const { return acting(t) ? Vec3(force_n * direction) : Vec3::Zero(); }
 };
 
-// "FORCE_N,DURATION_S,EVERY_S" (the command line's --push); direction separately
+// "FORCE_N,DURATION_S,EVERY_S[,FIRST_S]" (the command line's --push; first at 2 s unless given);
+// direction separately
 PushSchedule parse_push(const std::string& text, const Vec3& direction);
 
 }  // namespace kw

@@ -180,6 +180,17 @@ add_test(NAME cli.single_mend_is_recorded_by_name
   COMMAND kinectwalker walk --controller extension_rates --seconds 1 --json)
 set_tests_properties(cli.single_mend_is_recorded_by_name PROPERTIES PASS_REGULAR_EXPRESSION
   "\"feedforward_mends\":\\[\"extension_rates\"\\]")
+add_test(NAME cli.walk_on_another_floor_reports_it
+  COMMAND kinectwalker walk --friction 0.5 --contact-stiffness 4 --seconds 1 --json)
+set_tests_properties(cli.walk_on_another_floor_reports_it PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"floor\":\\{\"contact_time_constant_s\":0\.01,\"friction\":0\.5\\}")
+add_test(NAME cli.bad_friction_is_an_error COMMAND kinectwalker walk --friction -1 --seconds 1)
+set_tests_properties(cli.bad_friction_is_an_error PROPERTIES PASS_REGULAR_EXPRESSION
+  "--friction.*need 0 < friction < 100")
+add_test(NAME cli.push_with_its_first_time
+  COMMAND kinectwalker walk --push 100,0.2,10,0.5 --seconds 1 --json)
+set_tests_properties(cli.push_with_its_first_time PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"first_s\":0\.5")
 add_test(NAME cli.stand_reports_the_largest_push_per_direction
   COMMAND kinectwalker-offline stand --seconds 1 --threads 2 --json)
 set_tests_properties(cli.stand_reports_the_largest_push_per_direction PROPERTIES
