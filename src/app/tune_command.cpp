@@ -36,9 +36,10 @@ struct TuneArgs {
   double half_seconds = 10.0;  // the evaluation's halves (10 s: the paper's 20 s)
   // also score θ on the training suite (robustness/training_suite.h): offsets, pushes, frictions
   bool training_suite = false;
-  TrainingPushes training_pushes;     // its push forces and phases
-  double training_peak_torque = 0.0;  // N m: its plain walk's peak torque scored above this
-  double training_flight = 0.0;       // per percent of a walked case's steps in the air
+  TrainingPushes training_pushes;       // its push forces and phases
+  double training_peak_torque = 0.0;    // N m: its plain walk's peak torque scored above this
+  double training_flight = 0.0;         // per percent of a walked case's steps in the air
+  std::vector<double> training_crouch;  // m: crouched walks added to the training suite
 };
 
 // the references θ is scored on: the one of the walk options, then P + each --also offset
@@ -97,7 +98,8 @@ void run_tune(const TuneArgs& a) {
   WalkSetup suite_setup = a.training_suite ? make_walk_setup(a.walk) : WalkSetup{};
   const SuiteWorld suite = a.training_suite ? make_suite_world(suite_setup, a.walk) : SuiteWorld{};
   const std::vector<SuiteCase> training =
-      a.training_suite ? training_suite_cases(a.training_pushes) : std::vector<SuiteCase>{};
+      a.training_suite ? training_suite_cases(a.training_pushes, a.training_crouch)
+                       : std::vector<SuiteCase>{};
   const auto score = [&](const Theta& theta) {
     double E = 0.0;
     for (const auto& ref : references)
@@ -136,6 +138,7 @@ void run_tune(const TuneArgs& a) {
     file.record["training_phases"] = a.training_pushes.phases;
     if (a.training_peak_torque > 0) file.record["training_peak_torque_nm"] = a.training_peak_torque;
     if (a.training_flight > 0) file.record["training_flight_score"] = a.training_flight;
+    if (!a.training_crouch.empty()) file.record["training_crouch_m"] = a.training_crouch;
   }
   write_theta_file(a.out, file);
   std::printf("%s\n", to_json(file).dump().c_str());
@@ -173,6 +176,11 @@ void add_tune_command(CLI::App& app) {
                   "score every training case walked this per percent of its steps with neither "
                   "foot on the floor (default 0: off)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--training-crouch", args->training_crouch,
+                  "add walks of the reference lowered this much to the training suite, m (e.g. "
+                  "0.06,0.12: a person's knee bend)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 0.3));
   cmd->add_option("--training-phases", args->training_pushes.phases,
                   "the step phases its pushes start at (default 0.1,0.6)")
       ->delimiter(',')

@@ -1,12 +1,15 @@
 #include "robustness/training_suite.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "robustness/suite_cases.h"
 
 namespace kw {
 
-std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes) {
+std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes,
+                                            const std::vector<double>& crouches_m) {
   SuiteConfig c;
   // a long plain walk: a θ that walks every perturbed case but not a stable cycle is no gain
   // (a third round without it fell in the 120 s walk at 30.5 s, docs/walking.md)
@@ -25,6 +28,14 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes) {
     if (s.group == "base") s.name = "base_40s";  // not the standard suite's 120 s walk
     if (s.group == "base" || s.group == "offset" || s.group == "push" || s.group == "contact")
       cases.push_back(std::move(s));
+  }
+  for (double crouch : crouches_m) {
+    SuiteCase s;
+    s.name = "crouch_" + std::to_string(std::lround(crouch * 100.0)) + "cm";
+    s.group = "offset";
+    s.length_s = c.offset_seconds;
+    s.p_offset.y = -crouch;
+    cases.push_back(std::move(s));
   }
   return cases;
 }

@@ -21,7 +21,10 @@ struct TrainingPushes {
 
 // A 40 s plain walk, offsets ±2 cm along each axis (8 s each), the pushes (3 s walked after
 // each), frictions 0.7 and 1.2 (8 s): with the default pushes 17 cases, ~170 s of walking.
-std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {});
+// Each of `crouches_m` adds a walk of the reference lowered that much (P_y, 8 s): a person's
+// knee bend in live play lowers it up to 15 cm (docs/walking.md, "Crouched walks").
+std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {},
+                                            const std::vector<double>& crouches_m = {});
 
 // Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 0 for a case walked
 // to its end: below 1000 only if every case walks; each case walked with `theta`. With

@@ -54,6 +54,21 @@ TEST(TrainingSuite, HarderPushesAreEachForceAtEachPhaseInEachDirection) {
   EXPECT_EQ(names.count("push_back_150N_phase0.35"), 1u);
 }
 
+// crouched walks (a person's knee bend in live play): the reference lowered by each, 8 s
+TEST(TrainingSuite, CrouchesAreLoweredReferences) {
+  const std::vector<SuiteCase> cases = training_suite_cases({}, {0.06, 0.12});
+  ASSERT_EQ(cases.size(), 19u);
+  const SuiteCase& deep = cases.back();
+  EXPECT_EQ(deep.name, "crouch_12cm");
+  EXPECT_EQ(deep.group, "offset");
+  EXPECT_EQ(deep.kind, CaseKind::kWalk);
+  EXPECT_EQ(deep.length_s, 8.0);
+  EXPECT_EQ(deep.p_offset.x, 0.0);
+  EXPECT_EQ(deep.p_offset.y, -0.12);
+  EXPECT_EQ(deep.p_offset.z, 0.0);
+  EXPECT_EQ(cases[cases.size() - 2].name, "crouch_6cm");
+}
+
 TEST(TrainingSuite, AFallScoresOverAThousandAWalkedCaseNothing) {
   SuiteWorld w;
   w.skeleton = make_character();
