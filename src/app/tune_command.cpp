@@ -33,6 +33,9 @@ struct TuneArgs {
   // also score θ on the reference modulated by P + each of these offsets ("x,y,z;x,y,z"): E is
   // the sum, so θ must walk them all (a single deterministic rollout rewards luck)
   std::string also_offsets;
+  // also score θ on these walks (BVH files, each from its start, as --reference loads it): one θ
+  // for several references at once (issue 17)
+  std::vector<std::string> also_references;
   double half_seconds = 10.0;  // the evaluation's halves (10 s: the paper's 20 s)
   // also score θ on the training suite (robustness/training_suite.h): offsets, pushes, frictions
   bool training_suite = false;
@@ -42,7 +45,8 @@ struct TuneArgs {
   std::vector<double> training_crouch;  // m: crouched walks added to the training suite
 };
 
-// the references θ is scored on: the one of the walk options, then P + each --also offset
+// the references θ is scored on: the one of the walk options, then P + each --also offset, then
+// each --also-reference
 std::vector<std::shared_ptr<const ReferenceMotion>> scored_references(const WalkSetup& w,
                                                                       const TuneArgs& a) {
   std::vector<std::shared_ptr<const ReferenceMotion>> references = {w.reference};
@@ -51,6 +55,11 @@ std::vector<std::shared_ptr<const ReferenceMotion>> scored_references(const Walk
   for (const ModulationParams& o : offsets) {
     const ModulationParams p{w.p.x + o.x, w.p.y + o.y, w.p.z + o.z};
     ReferenceMotion ref(w.skeleton, modulate_reference(w.skeleton, base, p).motion);
+    references.push_back(
+        std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
+  }
+  for (const std::string& file : a.also_references) {
+    ReferenceMotion ref(w.skeleton, load_base_walk(w.skeleton, file));
     references.push_back(
         std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
   }
@@ -130,6 +139,7 @@ void run_tune(const TuneArgs& a) {
                  {"stop", cma.stop_reason()},
                  {"start_E", start_E},
                  {"references", references.size()},
+                 {"also_references", a.also_references},
                  {"E_all_references", kept_start ? start_E : cma.best_fitness()},
                  {"kept_start", kept_start},
                  {"training_suite", a.training_suite}};
@@ -157,6 +167,10 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "θ file to write (default out/theta.json)");
   cmd->add_option("--half-seconds", args->half_seconds,
                   "seconds per half of the evaluation (default 10: the 20 s evaluation)");
+  cmd->add_option(
+         "--also-reference", args->also_references,
+         "also score θ on these reference walks (BVH files, comma-separated): E is the sum")
+      ->delimiter(',');
   cmd->add_option("--also", args->also_offsets,
                   "also score θ on the references at P + each offset (x,y,z;x,y,z;...): E is "
                   "the sum");

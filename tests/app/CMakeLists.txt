@@ -75,6 +75,16 @@ add_test(NAME cli.tune_also_references COMMAND kinectwalker-offline tune --also 
 set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION
   "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"references\":3")
 set_tests_properties(cli.tune_also_references PROPERTIES FIXTURES_SETUP tuned_theta)
+# tune --also-reference: θ scored on other walks too (here the plausible base walk)
+add_test(NAME cli.tune_also_other_walks COMMAND kinectwalker-offline tune
+         --also-reference ${PROJECT_SOURCE_DIR}/data/base_walk_plausible.bvh --iterations 1
+         --threads 2 --half-seconds 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/tuned_other_walks.json)
+set_tests_properties(cli.tune_also_other_walks PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"also_references\":\\[\"[^\"]*base_walk_plausible\.bvh\"\\].*\"references\":2")
+add_test(NAME cli.tune_also_a_missing_walk_is_an_error COMMAND kinectwalker-offline tune
+         --also-reference ${CMAKE_CURRENT_BINARY_DIR}/no_such_walk.bvh --iterations 1)
+set_tests_properties(cli.tune_also_a_missing_walk_is_an_error PROPERTIES PASS_REGULAR_EXPRESSION
+  "no_such_walk\.bvh")
 # what tune writes is a kw-theta version 2 file that walk reads back, with its controller
 add_test(NAME cli.walk_reads_what_tune_wrote COMMAND kinectwalker walk --seconds 0.5 --json
          --theta ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
