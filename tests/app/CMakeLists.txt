@@ -64,7 +64,7 @@ set_tests_properties(cli.theta_unknown_controller_field_is_refused PROPERTIES PA
 add_test(NAME cli.robust_theta_walks_a_lower_reference COMMAND kinectwalker walk --P 0,-0.03,0 --json
          --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json)
 set_tests_properties(cli.robust_theta_walks_a_lower_reference PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"fall_time_s\":null,\"fell\":false,\"halves\"")
+  "\"fall_time_s\":null,\"fell\":false,\"floor\"")
 add_test(NAME cli.robust_theta_plays_wave_without_falls COMMAND kinectwalker play --fast --json
          --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json)
 set_tests_properties(cli.robust_theta_plays_wave_without_falls PROPERTIES PASS_REGULAR_EXPRESSION
