@@ -50,19 +50,16 @@ struct TuneArgs {
 std::vector<std::shared_ptr<const ReferenceMotion>> scored_references(const WalkSetup& w,
                                                                       const TuneArgs& a) {
   std::vector<std::shared_ptr<const ReferenceMotion>> references = {w.reference};
+  const auto add = [&](Motion motion) {
+    ReferenceMotion ref(w.skeleton, std::move(motion));
+    references.push_back(
+        std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
+  };
   const std::vector<ModulationParams> offsets = parse_offsets(a.also_offsets);
   const Motion base = offsets.empty() ? Motion{} : load_base_walk(w.skeleton, a.walk.reference);
-  for (const ModulationParams& o : offsets) {
-    const ModulationParams p{w.p.x + o.x, w.p.y + o.y, w.p.z + o.z};
-    ReferenceMotion ref(w.skeleton, modulate_reference(w.skeleton, base, p).motion);
-    references.push_back(
-        std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
-  }
-  for (const std::string& file : a.also_references) {
-    ReferenceMotion ref(w.skeleton, load_base_walk(w.skeleton, file));
-    references.push_back(
-        std::make_shared<const ReferenceMotion>(a.walk.mirror ? ref.mirrored(w.skeleton) : ref));
-  }
+  for (const ModulationParams& o : offsets)
+    add(modulate_reference(w.skeleton, base, {w.p.x + o.x, w.p.y + o.y, w.p.z + o.z}).motion);
+  for (const std::string& file : a.also_references) add(load_base_walk(w.skeleton, file));
   return references;
 }
 

@@ -157,8 +157,7 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   if (a.contact_stiffness) {
     if (!(*a.contact_stiffness > 0.0 && *a.contact_stiffness <= 100.0))
       throw InputError("--contact-stiffness", 0, "need 0 < factor <= 100");
-    // MuJoCo's contact spring is stiffness ∝ 1/timeconst² (damping ratio fixed)
-    w.world.solref_timeconst /= std::sqrt(*a.contact_stiffness);
+    scale_contact_stiffness(w.world, *a.contact_stiffness);
   }
   w.model = load_model(make_mjcf(w.skeleton, w.world), &warning);
   w.p = parse_p(a.p);

@@ -12,6 +12,8 @@
 // (contype 1, conaffinity 1).
 #pragma once
 
+#include <cmath>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -88,6 +90,13 @@ struct MjcfOptions {
   std::vector<std::pair<std::string, std::string>> body_attachments_xml;
   std::string model_name = "kinectwalker";
 };
+
+// Contact stiffness × `factor`: MuJoCo's contact spring goes as 1/timeconst² at a fixed damping
+// ratio, so the time constant shrinks by √factor (the suite's and the commands'
+// --contact-stiffness).
+inline void scale_contact_stiffness(MjcfOptions& o, double factor) {
+  o.solref_timeconst /= std::sqrt(factor);
+}
 
 inline MjcfOptions default_mjcf_options() {
   return {};

@@ -32,8 +32,7 @@ ModelPtr case_model(const SuiteWorld& w, const SuiteCase& c) {
   if (c.friction <= 0.0 && c.stiffness_factor == 1.0) return nullptr;
   MjcfOptions o = w.world;
   if (c.friction > 0.0) o.friction = c.friction;
-  // MuJoCo's contact spring is stiffness ∝ 1/timeconst² (damping ratio fixed)
-  o.solref_timeconst /= std::sqrt(c.stiffness_factor);
+  scale_contact_stiffness(o, c.stiffness_factor);
   return load_model(make_mjcf(w.skeleton, o));
 }
 

@@ -12,8 +12,7 @@ class StepFlight {
   // the contacts of the step just taken
   void record(const Simulation& sim) {
     ++steps_;
-    if (!sim.foot_contact(Side::kLeft).touching && !sim.foot_contact(Side::kRight).touching)
-      ++airborne_;
+    if (!sim.foot_touches(Side::kLeft) && !sim.foot_touches(Side::kRight)) ++airborne_;
   }
   // 0..1; 0 without steps
   double share() const { return steps_ > 0 ? static_cast<double>(airborne_) / steps_ : 0.0; }

@@ -239,19 +239,30 @@ void Simulation::inject_nan_velocities() {
   std::fill(data_->qvel, data_->qvel + model_->nv, std::numeric_limits<double>::quiet_NaN());
 }
 
+bool Simulation::foot_floor_pair(int c, int foot) const {
+  const mjContact& con = data_->contact[c];
+  return (con.geom1 == foot && con.geom2 == floor_geom_) ||
+         (con.geom2 == foot && con.geom1 == floor_geom_);
+}
+
+bool Simulation::foot_touches(Side side) const {
+  if (floor_geom_ < 0) return false;
+  const int foot = foot_geom(side);
+  for (int c = 0; c < data_->ncon; ++c)
+    if (foot_floor_pair(c, foot)) return true;
+  return false;
+}
+
 FootContact Simulation::foot_contact(Side side) const {
   FootContact fc;
   if (floor_geom_ < 0) return fc;
   const int foot = foot_geom(side);
   const mjData* d = data_.get();
   for (int c = 0; c < d->ncon; ++c) {
-    const mjContact& con = d->contact[c];
-    const bool pair = (con.geom1 == foot && con.geom2 == floor_geom_) ||
-                      (con.geom2 == foot && con.geom1 == floor_geom_);
-    if (!pair) continue;
+    if (!foot_floor_pair(c, foot)) continue;
     fc.touching = true;
     // contacts left out of the solve (efc_address < 0) carry no force
-    if (con.efc_address < 0) continue;
+    if (d->contact[c].efc_address < 0) continue;
     double f[6];
     mj_contactForce(model_, d, c, f);
     // f[0] is the normal force, non-negative whichever geom comes first

@@ -104,6 +104,8 @@ class Simulation {
 
   // contact of a foot (Side::kLeft or kRight) with the floor, from the last contact solve
   FootContact foot_contact(Side side) const;
+  // whether the foot touches the floor (foot_contact's `touching`, without summing the forces)
+  bool foot_touches(Side side) const;
   // height of a foot's lowest sole corner above the floor plane, m (negative: inside it)
   double sole_height(Side side) const;
   // whether any character geom other than the feet touches the floor (a fall, fall_detector.h);
@@ -154,6 +156,8 @@ class Simulation {
   DataPtr data_;
   BodyMap map_;
   int floor_geom_ = -1;
+  // whether contact `c` of the last collision is between `foot_geom` and the floor
+  bool foot_floor_pair(int c, int foot_geom) const;
   int foot_body_[2] = {-1, -1};  // skeleton bodies foot_l, foot_r
   std::vector<int> geom_body_;   // per MuJoCo geom: its skeleton body, -1 if not the character's
   std::vector<int> internal_dofs_;
