@@ -211,8 +211,14 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const Leg& st = kLegs[stance];
   const Vec3 d_d = horizontal(ref.positions[kPelvis] - ref.positions[st.foot]);
   const Vec3 d = horizontal(sim.global.positions[kPelvis] - sim.global.positions[st.foot]);
-  const Vec3 dv =
-      sim_heading.to_local_vector(horizontal(sim.root_velocity)) - ref_heading.to_local_vector(v_d);
+  Vec3 v_d_local = ref_heading.to_local_vector(v_d);
+  if (settings_.mean_step_velocity) {
+    const Vec3 travel =
+        reference_->frame(step_.end).root_position - reference_->frame(step_.start).root_position;
+    v_d_local.x() =
+        ref_heading.to_local_vector(horizontal(travel)).x() * fps / std::max(1, step_.length());
+  }
+  const Vec3 dv = sim_heading.to_local_vector(horizontal(sim.root_velocity)) - v_d_local;
   const Vec3 dd = sim_heading.to_local_vector(d) - ref_heading.to_local_vector(d_d);
   status_.velocity_error = dv;
   status_.position_error = dd;

@@ -51,6 +51,12 @@ struct ControllerSettings {
   // angle instead of swinging on at constant rate (a late touchdown otherwise carries the foot
   // ever further forward: the body falls back into a split, docs/walking.md)
   bool extension_holds_swing_hip = false;
+  // the sagittal part of v_d is the reference step's mean forward velocity, not the frame's: a
+  // reference whose pelvis surges within each step (the base walk: 0.72-1.93 m/s) gives the
+  // frame's v_d a swing of +-0.6 m/s that the simulated body, moving at 1.0-1.3 m/s, never
+  // follows, so the velocity error is mostly the reference's surge and rule 3 cannot weigh it
+  // (docs/walking.md, "The velocity error")
+  bool mean_step_velocity = false;
 };
 
 // The legacy controller with every feed-forward mend on.

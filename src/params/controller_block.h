@@ -9,7 +9,8 @@
 //    "compliance_swing_leg_only": bool, "compliance_touchdown_s": s in [0, 1],
 //    "compliance_before_touchdown_m": m in [0, 0.1],
 //    "flat_stance_foot": bool, "extension_holds_swing_hip": bool,
-//    "stance_height_servo": fraction in [0, 1], "quadratic_target": bool}
+//    "stance_height_servo": fraction in [0, 1], "quadratic_target": bool,
+//    "mean_step_velocity": bool}
 #pragma once
 
 #include <optional>
@@ -33,6 +34,7 @@ struct ControllerBlock {
   std::optional<bool> extension_holds_swing_hip = std::nullopt;
   std::optional<double> stance_height_servo = std::nullopt;
   std::optional<bool> quadratic_target = std::nullopt;  // RolloutOptions::quadratic_target
+  std::optional<bool> mean_step_velocity = std::nullopt;
 };
 
 // Which fields a block's object may hold besides its own.

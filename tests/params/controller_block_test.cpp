@@ -42,7 +42,8 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
                   {"compliance_before_touchdown_m", 0.01},
                   {"flat_stance_foot", true},
                   {"extension_holds_swing_hip", true},
-                  {"stance_height_servo", 0.5}};
+                  {"stance_height_servo", 0.5},
+                  {"mean_step_velocity", true}};
   const ControllerBlock b = controller_block_from_json(j, kWhere, OtherFields::kRefused);
   EXPECT_EQ(to_json(b), j);
   RolloutOptions rollout;
@@ -57,6 +58,7 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
   EXPECT_TRUE(rollout.controller.flat_stance_foot);
   EXPECT_TRUE(rollout.controller.extension_holds_swing_hip);
   EXPECT_EQ(rollout.controller.stance_height_servo, 0.5);
+  EXPECT_TRUE(rollout.controller.mean_step_velocity);
   EXPECT_EQ(to_json(controller_block_of(rollout)), j);
 }
 
