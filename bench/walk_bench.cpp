@@ -6,6 +6,7 @@
 //   ControlledWalk the walking controller + hybrid dynamics over the same span from the same start:
 //                  the loop every result comes from
 //   Evaluation20s  one objective evaluation (10 s reference + 10 s mirror) as the optimiser runs it
+// The walk is the shipped default's: data/theta/default.json's θ under its controller block.
 // Both step the same body through the same contacts, so their ratio is the controller's own cost.
 // The replay's contact count and pelvis height per step are compared with the controlled run's
 // (printed), so a reader can see that it is the same walk. The last line printed is a JSON
@@ -22,6 +23,7 @@
 #include "character/character.h"
 #include "character/mjcf.h"
 #include "motion/retarget.h"
+#include "params/theta_file.h"
 #include "rollout/objective.h"
 #include "rollout/walker.h"
 
@@ -33,6 +35,13 @@ struct World {
   ModelPtr model = load_model(make_mjcf(skeleton));
   std::shared_ptr<const ReferenceMotion> reference = std::make_shared<const ReferenceMotion>(
       skeleton, load_motion_bvh(skeleton, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
+  ThetaFile shipped = read_theta_file(std::string(KW_DATA_DIR) + "/theta/default.json");
+  RolloutOptions rollout = [this] {
+    RolloutOptions o;
+    apply_controller_block(shipped.controller, o);
+    return o;
+  }();
+  const Theta& theta() const { return shipped.theta; }
 };
 
 World& world() {
@@ -85,14 +94,14 @@ const Replay& replay() {
     Replay out;
     out.nv = m->nv;
     // the controlled walk, recording what it applied
-    Walker walker(w.skeleton, m, w.reference);
+    Walker walker(w.skeleton, m, w.reference, w.rollout);
     walker.set_step_observer([&](const Simulation& sim) {
       out.torques.insert(out.torques.end(), sim.data()->qfrc_applied,
                          sim.data()->qfrc_applied + m->nv);
       out.controlled.add(sim);
     });
     const int frames = static_cast<int>(std::lround(settings.record_s * w.reference->fps()));
-    for (int k = 0; k < frames && !walker.step(baseline_theta()).fell; ++k) {
+    for (int k = 0; k < frames && !walker.step(w.theta()).fell; ++k) {
     }
     // the replay from the same start, until its pelvis leaves the controlled run's
     Simulation sim(w.skeleton, m);
@@ -131,12 +140,11 @@ void BareReplay(benchmark::State& state) {
 
 void ControlledWalk(benchmark::State& state) {
   const World& w = world();
-  RolloutOptions o;
+  RolloutOptions o = w.rollout;
   o.seconds = replay().span_steps * w.model->opt.timestep;
   long steps = 0;
   for (auto _ : state) {
-    const RolloutResult r =
-        run_rollout(w.skeleton, w.model.get(), w.reference, baseline_theta(), o);
+    const RolloutResult r = run_rollout(w.skeleton, w.model.get(), w.reference, w.theta(), o);
     steps += r.physics_steps;
   }
   state.counters["steps_per_s"] =
@@ -145,9 +153,11 @@ void ControlledWalk(benchmark::State& state) {
 
 void Evaluation20s(benchmark::State& state) {
   World& w = world();
+  ObjectiveOptions o;
+  o.rollout = w.rollout;
   for (auto _ : state) {
     const ObjectiveResult r =
-        evaluate_objective(w.skeleton, w.model.get(), *w.reference, baseline_theta());
+        evaluate_objective(w.skeleton, w.model.get(), *w.reference, w.theta(), o);
     benchmark::DoNotOptimize(r.E);
   }
 }

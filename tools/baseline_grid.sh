@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 for x in 0 0.1 0.2; do
   for y in 0 -0.1 -0.2; do
     for z in -0.2 -0.1 0 0.1 0.2; do
-      ./kw walk --P "$x,$y,$z" --json | python3 -c "
+      ./kw walk --baseline --P "$x,$y,$z" --json | python3 -c "
 import json, sys
 d = json.loads(sys.stdin.read().strip().splitlines()[-1])
 print('$x $y $z', 'fell' if d['fell'] else 'walks', round(d['seconds'], 2), round(d['E'], 1))"

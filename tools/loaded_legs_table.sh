@@ -33,11 +33,12 @@ configs+=(
   "data/theta/plausible_trailing_leg.json|--reference data/base_walk_plausible.bvh"
   "data/theta/trailing_leg_heel_rise.json|--compliance 0.5,0.5,0.5,0.05,swing,before:0.01"
   "data/theta/landing_leg_yields.json|"
+  "data/theta/default.json|"
 )
 for c in "${configs[@]}"; do
   theta=${c%%|*}
   opts=${c#*|}
-  targ=$([ "$theta" = baseline ] && echo "" || echo "--theta $theta")
+  targ=$([ "$theta" = baseline ] && echo "--baseline" || echo "--theta $theta")
   $KW robustness $targ $opts "$@" --json | python3 -c "
 import json, sys
 d = json.loads(sys.stdin.read().strip().splitlines()[-1])

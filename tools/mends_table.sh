@@ -2,13 +2,13 @@
 # The feed-forward mends one at a time and together (docs/walking.md, "The feed-forward
 # mended"): per controller, a 20 s walk with the baseline θ and with every feedback gain zero,
 # "controller feedback fall_s peak_floor_force_bw airborne_% peak_torque_nm", from
-# `./kw walk --seconds 20 --controller C [--zero-feedback] --json`. Extra arguments go to every
+# `./kw walk --baseline --seconds 20 --controller C [--zero-feedback] --json`. Extra arguments go to every
 # walk (e.g. --reference FILE, --kt 20).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for c in legacy first_frame_rates stance_foot_weight extension_rates start_on_floor mended; do
   for z in "" --zero-feedback; do
-    ./kw walk --seconds 20 --controller "$c" $z "$@" --json | python3 -c "
+    ./kw walk --baseline --seconds 20 --controller "$c" $z "$@" --json | python3 -c "
 import json, sys
 d = json.loads(sys.stdin.read().strip().splitlines()[-1])
 fall = round(d['fall_time_s'], 2) if d['fell'] else 'walks'

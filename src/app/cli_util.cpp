@@ -36,6 +36,10 @@ std::string default_param_table_path() {
   return std::string(KW_DATA_DIR) + "/params/paper_grid_robust.json";
 }
 
+std::string default_theta_path() {
+  return std::string(KW_DATA_DIR) + "/theta/default.json";
+}
+
 Motion load_base_walk(const Skeleton& skeleton, const std::string& path) {
   const std::string p = path.empty() ? default_base_walk_path() : path;
   if (path.empty() && !std::filesystem::exists(p)) return synthesize_base_walk(skeleton);

@@ -20,6 +20,9 @@ std::string default_base_walk_path();
 // the shipped parameter table the demo plays with: the paper grid run after its robustness pass
 // (docs/optimization.md)
 std::string default_param_table_path();
+// the shipped θ file every walking command starts from unless told otherwise: the θ with the
+// controller it was tuned under that walks the robustness suite best (docs/walking.md)
+std::string default_theta_path();
 Motion load_base_walk(const Skeleton& skeleton, const std::string& path = "");
 
 }  // namespace kw::app

@@ -55,9 +55,9 @@ void run_robustness(const RobustnessArgs& a) {
   if (!a.walk.json) {
     std::printf("robustness suite: %s, P=(%g, %g, %g)%s, θ %s%s, controller %s\n\n",
                 w.reference_name.c_str(), w.p.x, w.p.y, w.p.z, a.walk.mirror ? ", mirrored" : "",
-                !a.walk.params.empty()       ? ("table " + a.walk.params).c_str()
-                : !a.walk.theta_file.empty() ? a.walk.theta_file.c_str()
-                                             : "baseline",
+                !a.walk.params.empty()  ? ("table " + a.walk.params).c_str()
+                : !w.theta_file.empty() ? w.theta_file.c_str()
+                                        : "baseline",
                 a.walk.zero_feedback ? " (feedback zeroed)" : "",
                 to_json(controller_block_of(w.rollout)).dump().c_str());
     print_table(s);
@@ -68,8 +68,7 @@ void run_robustness(const RobustnessArgs& a) {
   j["P"] = {w.p.x, w.p.y, w.p.z};
   j["mirror"] = a.walk.mirror;
   j["theta"] = to_json(w.theta);
-  j["theta_file"] =
-      a.walk.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.theta_file);
+  j["theta_file"] = w.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(w.theta_file);
   j["params"] = a.walk.params.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.params);
   j["controller"] = to_json(controller_block_of(w.rollout));
   j["floor"] = floor_json(world.world);

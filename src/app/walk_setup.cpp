@@ -17,10 +17,14 @@ namespace kw::app {
 void add_walk_options(CLI::App* cmd, WalkArgs& a) {
   cmd->add_option("--reference", a.reference, "reference walk, BVH (default: data/base_walk.bvh)");
   cmd->add_option("--P", a.p, "modulate the reference: P_x,P_y,P_z in metres");
-  cmd->add_option("--theta", a.theta_file, "θ as JSON (the ten named gains)");
+  cmd->add_option("--theta", a.theta_file,
+                  "θ file: the ten named gains and their controller (default: "
+                  "data/theta/default.json)");
   cmd->add_option("--params", a.params,
                   "parameter table (kw optimize): θ blended for --P from its nearest points");
-  cmd->add_flag("--baseline", a.baseline, "the hand-tuned baseline θ (default)");
+  cmd->add_flag("--baseline", a.baseline,
+                "the hand-tuned θ under the legacy controller, Kt 120 (the default before "
+                "data/theta/default.json)");
   cmd->add_flag("--mirror", a.mirror, "walk the mirrored reference");
   cmd->add_option(
       "--push", a.push,
@@ -50,6 +54,9 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                 "rule 1 aims the stance foot flat on the floor, not at the reference's heel rise");
   cmd->add_flag("--hold-swing-hip", a.hold_swing_hip,
                 "a step extended past its reference end holds the swing hip's last angle");
+  cmd->add_flag("--mean-step-velocity", a.mean_step_velocity,
+                "the velocity error's sagittal part against the reference step's mean velocity, "
+                "not the frame's");
   cmd->add_flag("--quadratic-target", a.quadratic_target,
                 "the target moves on within a 30 Hz frame with its feed-forward acceleration, "
                 "reaching the next target at the frame's end (default: with its rate alone)");
@@ -62,7 +69,8 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
       "(HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M]; default off: every "
       "joint prescribed)");
   cmd->add_option("--trace", a.trace,
-                  "write a CSV line per 30 Hz frame (state of body and controller)");
+                  "write a CSV line per 30 Hz frame (state of body and controller, each foot's "
+                  "lowest sole corner above the floor)");
 }
 
 FeedforwardMends parse_mends(const std::string& text) {
@@ -90,13 +98,17 @@ void set_reference(const WalkArgs& a, WalkSetup& w) {
   w.reference = std::make_shared<const ReferenceMotion>(a.mirror ? ref.mirrored(w.skeleton) : ref);
 }
 
-// θ and the controller block it belongs to: the θ file's, the table's blend at P, or the baseline
+// θ and the controller block it belongs to: the θ file's (the shipped one unless named), the
+// table's blend at P, or the hand-tuned baseline's
 ControllerBlock set_theta(const WalkArgs& a, WalkSetup& w) {
-  ThetaFile file;  // the baseline θ, the default controller
-  if (!a.theta_file.empty()) file = read_theta_file(a.theta_file);
+  if (!a.theta_file.empty() + !a.params.empty() + a.baseline > 1)
+    throw InputError("--theta", 0, "give one of --theta, --params or --baseline");
+  ThetaFile file;  // the hand-tuned baseline θ under the legacy controller
+  w.theta_file = a.theta_file;
+  if (w.theta_file.empty() && a.params.empty() && !a.baseline) w.theta_file = default_theta_path();
+  if (!w.theta_file.empty()) file = read_theta_file(w.theta_file);
   w.theta = file.theta;
   if (!a.params.empty()) {
-    if (!a.theta_file.empty()) throw InputError("--params", 0, "give either --params or --theta");
     const ParamTable table = read_param_table_for(a.params, w.skeleton);
     w.theta = blend_theta(table, w.p);
     file.controller = table.controller;
@@ -119,6 +131,7 @@ ControllerBlock with_overrides(ControllerBlock b, const WalkArgs& a) {
   if (a.flat_stance_foot) b.flat_stance_foot = true;
   if (a.hold_swing_hip) b.extension_holds_swing_hip = true;
   if (a.quadratic_target) b.quadratic_target = true;
+  if (a.mean_step_velocity) b.mean_step_velocity = true;
   return b;
 }
 
@@ -127,7 +140,7 @@ void add_trace(const std::string& path, RolloutOptions& rollout) {
   auto out = std::make_shared<std::ofstream>(path);
   if (!*out) throw InputError(path, 0, "cannot write the trace");
   *out << "time,root_x,root_y,root_z,pelvis_pitch,pelvis_roll,step,phase,ref_frame,timing_offset,"
-          "extended,contact_l,contact_r,dv_sag,dv_cor,dd_sag,dd_cor,swing_lift\n";
+          "extended,contact_l,contact_r,dv_sag,dv_cor,dd_sag,dd_cor,swing_lift,sole_l,sole_r\n";
   rollout.on_frame = [out](const Simulation& sim, const WalkingController& c) {
     const Vec3 r = sim.root_position();
     const Quat q = sim.body_orientation(kPelvis);
@@ -138,7 +151,8 @@ void add_trace(const std::string& path, RolloutOptions& rollout) {
          << ',' << s.timing_offset << ',' << s.extended_frames << ','
          << sim.foot_contact(Side::kLeft).touching << ',' << sim.foot_contact(Side::kRight).touching
          << ',' << s.velocity_error.x() << ',' << s.velocity_error.y() << ','
-         << s.position_error.x() << ',' << s.position_error.y() << ',' << s.swing_lift << '\n';
+         << s.position_error.x() << ',' << s.position_error.y() << ',' << s.swing_lift << ','
+         << sim.sole_height(Side::kLeft) << ',' << sim.sole_height(Side::kRight) << '\n';
   };
 }
 

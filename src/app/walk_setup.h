@@ -22,9 +22,9 @@ namespace kw::app {
 struct WalkArgs {
   std::string reference;  // BVH file; empty: the base walk
   std::string p = "0,0,0";
-  std::string theta_file;  // empty: the baseline θ
+  std::string theta_file;  // empty: the shipped θ file (default_theta_path())
   std::string params;      // parameter table: θ blended for --P (params/idw.h)
-  bool baseline = false;
+  bool baseline = false;   // the hand-tuned θ under the legacy controller (the old default)
   bool mirror = false;
   std::string push;              // FORCE_N,DURATION_S,EVERY_S
   std::string push_dir = "0,1";  // x,y in the walk frame (forward, left)
@@ -38,6 +38,7 @@ struct WalkArgs {
   std::string controller;      // "legacy", "mended" or a list of mends; empty: the θ file's
   bool zero_feedback = false;  // every feedback gain of θ zero (the open-loop tracking)
   bool flat_stance_foot = false;
+  bool mean_step_velocity = false;
   bool hold_swing_hip = false;
   bool quadratic_target = false;  // RolloutOptions::quadratic_target
   std::string compliance;         // HIP,KNEE,ANKLE[,T]: legs on the floor compliant (kg m², s)
@@ -59,6 +60,7 @@ struct WalkSetup {
   std::string reference_name;
   ModulationParams p;
   Theta theta;
+  std::string theta_file;  // the θ file read; empty for --baseline and --params
   RolloutOptions rollout;
 };
 

@@ -55,7 +55,7 @@ struct ControllerSettings {
   // reference whose pelvis surges within each step (the base walk: 0.72-1.93 m/s) gives the
   // frame's v_d a swing of +-0.6 m/s that the simulated body, moving at 1.0-1.3 m/s, never
   // follows, so the velocity error is mostly the reference's surge and rule 3 cannot weigh it
-  // (docs/walking.md, "The velocity error")
+  // (docs/walking.md, "The shipped default")
   bool mean_step_velocity = false;
 };
 

@@ -41,9 +41,17 @@ add_test(NAME cli.walk_kt_overrides_theta_controller COMMAND kinectwalker walk -
          --kt 200 --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_stiff.json)
 set_tests_properties(cli.walk_kt_overrides_theta_controller PROPERTIES PASS_REGULAR_EXPRESSION
   "\"controller\":{\"heading_gain\":0\\.1,\"kt\":200\\.0}")
+# the shipped θ file and its controller unless told otherwise; --baseline is the old default
 add_test(NAME cli.walk_default_controller COMMAND kinectwalker walk --seconds 0.5 --json)
 set_tests_properties(cli.walk_default_controller PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}")
+  "\"controller\":{\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_before_touchdown_m\":0\\.01,\"compliance_swing_leg_only\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"theta_file\":\"[^\"]*data/theta/default\\.json\"")
+add_test(NAME cli.walk_baseline_is_the_old_default COMMAND kinectwalker walk --seconds 0.5 --json --baseline)
+set_tests_properties(cli.walk_baseline_is_the_old_default PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"theta_file\":null")
+add_test(NAME cli.walk_theta_or_baseline COMMAND kinectwalker walk --seconds 0.5 --baseline
+         --theta ${PROJECT_SOURCE_DIR}/data/theta/default.json)
+set_tests_properties(cli.walk_theta_or_baseline PROPERTIES PASS_REGULAR_EXPRESSION
+  "give one of --theta, --params or --baseline")
 add_test(NAME cli.play_applies_theta_controller COMMAND kinectwalker play --input routine:wave --seconds 1
          --fast --json --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_stiff.json)
 set_tests_properties(cli.play_applies_theta_controller PROPERTIES PASS_REGULAR_EXPRESSION
@@ -73,7 +81,7 @@ set_tests_properties(cli.robust_theta_plays_wave_without_falls PROPERTIES PASS_R
 add_test(NAME cli.tune_also_references COMMAND kinectwalker-offline tune --also "0,-0.005,0;0,0,0.005" --iterations 1
          --threads 2 --half-seconds 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
 set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"references\":3")
+  "\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"references\":3")
 set_tests_properties(cli.tune_also_references PROPERTIES FIXTURES_SETUP tuned_theta)
 # tune --also-reference: θ scored on other walks too (here the plausible base walk)
 add_test(NAME cli.tune_also_other_walks COMMAND kinectwalker-offline tune
@@ -89,7 +97,7 @@ set_tests_properties(cli.tune_also_a_missing_walk_is_an_error PROPERTIES PASS_RE
 add_test(NAME cli.walk_reads_what_tune_wrote COMMAND kinectwalker walk --seconds 0.5 --json
          --theta ${CMAKE_CURRENT_BINARY_DIR}/tuned.json)
 set_tests_properties(cli.walk_reads_what_tune_wrote PROPERTIES FIXTURES_REQUIRED tuned_theta
-  PASS_REGULAR_EXPRESSION "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}")
+  PASS_REGULAR_EXPRESSION "\"heading_gain\":0\\.1,\"kt\":400\\.0}")
 # the command line's controller settings are checked where they come in
 add_test(NAME cli.walk_kt_must_be_positive COMMAND kinectwalker walk --seconds 0.5 --kt 0)
 set_tests_properties(cli.walk_kt_must_be_positive PROPERTIES PASS_REGULAR_EXPRESSION "--kt: must be positive")
@@ -147,7 +155,7 @@ set_tests_properties(cli.play_serve_loop_goes_on PROPERTIES PASS_REGULAR_EXPRESS
 # may name it, an unknown mend is refused
 add_test(NAME cli.walk_mended_controller COMMAND kinectwalker walk --seconds 0.5 --controller mended --json)
 set_tests_properties(cli.walk_mended_controller PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"controller\":{\"feedforward_mended\":true,\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"peak_floor_force_bw\"")
+  "\"compliance_swing_leg_only\":true,\"feedforward_mended\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"peak_floor_force_bw\"")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_mended.json "{\"theta\": {}, \"controller\": {\"feedforward_mended\": true}}")
 add_test(NAME cli.walk_applies_theta_mends COMMAND kinectwalker walk --seconds 0.5 --json
          --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_mended.json)
@@ -220,3 +228,7 @@ set_tests_properties(cli.offline_has_optimize PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.runtime_links_no_optimiser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_links_no_optimiser.sh
                  $<TARGET_FILE:kinectwalker> $<TARGET_FILE:kinectwalker-offline>)
+# --mean-step-velocity: a research setting of the velocity error, recorded in the controller block
+add_test(NAME cli.walk_mean_step_velocity COMMAND kinectwalker walk --seconds 0.5 --json --mean-step-velocity)
+set_tests_properties(cli.walk_mean_step_velocity PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"kt\":400\\.0,\"mean_step_velocity\":true}")

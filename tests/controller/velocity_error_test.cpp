@@ -1,6 +1,6 @@
 // The velocity error Δv of the balance rules (docs/design.md §5) against the reference frame's
 // velocity, or (mean_step_velocity) its sagittal part against the reference step's mean velocity
-// (docs/walking.md, "The velocity error").
+// (docs/walking.md, "The shipped default").
 #include <gtest/gtest.h>
 
 #include "controller/test_walk.h"
