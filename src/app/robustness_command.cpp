@@ -68,7 +68,7 @@ void run_robustness(const RobustnessArgs& a) {
   j["P"] = {w.p.x, w.p.y, w.p.z};
   j["mirror"] = a.walk.mirror;
   j["theta"] = to_json(w.theta);
-  j["theta_file"] = w.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(w.theta_file);
+  j["theta_file"] = theta_file_json(w);
   j["params"] = a.walk.params.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.walk.params);
   j["controller"] = to_json(controller_block_of(w.rollout));
   j["floor"] = floor_json(world.world);

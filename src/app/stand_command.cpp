@@ -97,7 +97,7 @@ void run_stand(const StandArgs& a) {
   j["push_duration_s"] = kPushSeconds;
   j["shin_blend"] = o.shin_blend;
   j["hip_weight"] = o.hip_weight;
-  j["theta_file"] = w.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(w.theta_file);
+  j["theta_file"] = theta_file_json(w);
   j["controller"] = to_json(controller_block_of(w.rollout));
   if (a.walk.json) {
     std::cout << j.dump() << "\n";

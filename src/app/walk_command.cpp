@@ -92,7 +92,7 @@ void add_walk_context(nlohmann::json& j, const WalkOutcome& o, const WalkSetup& 
   j["reference"] = w.reference_name;
   j["P"] = {w.p.x, w.p.y, w.p.z};
   j["theta"] = to_json(w.theta);
-  j["theta_file"] = w.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(w.theta_file);
+  j["theta_file"] = theta_file_json(w);
   j["controller"] = to_json(controller_block_of(w.rollout));
   j["floor"] = floor_json(w.world);
   if (!a.params.empty()) j["params"] = a.params;

@@ -194,4 +194,8 @@ nlohmann::json floor_json(const MjcfOptions& world) {
   return {{"friction", world.friction}, {"contact_time_constant_s", world.solref_timeconst}};
 }
 
+nlohmann::json theta_file_json(const WalkSetup& w) {
+  return w.theta_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(w.theta_file);
+}
+
 }  // namespace kw::app

@@ -68,6 +68,8 @@ WalkSetup make_walk_setup(const WalkArgs& args);
 
 // the floor walked on: {"friction", "contact_time_constant_s"}, as the JSON outputs report it
 nlohmann::json floor_json(const MjcfOptions& world);
+// the θ file walked, as the JSON outputs report it: its path, or null for --baseline and --params
+nlohmann::json theta_file_json(const WalkSetup& w);
 
 // "legacy" (none), "mended" (all) or a comma-separated list of FeedforwardMends' field names;
 // throws InputError naming the unknown one.
