@@ -129,7 +129,9 @@ ReferenceDynamics reference_dynamics(const Skeleton& sk, const Motion& motion,
       const auto after = box_corners(sk, global[f + 1], foot);
       const bool detected = side == 0 ? contacts.left[f] : contacts.right[f];
       bool down = false;
+      w.sole_height_m[side] = corners[0].z();
       for (int i = 0; i < 4; ++i) {
+        w.sole_height_m[side] = std::min(w.sole_height_m[side], corners[i].z());
         const Vec2 c(corners[i].x(), corners[i].y());
         all_corners.push_back(c);
         bool on = detected;
@@ -220,6 +222,7 @@ nlohmann::json to_json(const FloorWrench& w) {
           {"cop_inside", w.cop_inside},
           {"left_down", w.left_down},
           {"right_down", w.right_down},
+          {"sole_height_m", {w.sole_height_m[0], w.sole_height_m[1]}},
           {"com_m", {w.com.x(), w.com.y(), w.com.z()}}};
 }
 

@@ -58,6 +58,7 @@ struct FloorWrench {
                                // foot is in contact, the distance to the nearest sole corner
   int feet_in_contact = 0;     // 0, 1 or 2
   bool left_down = false, right_down = false;  // which feet the detection puts on the floor
+  double sole_height_m[2] = {0.0, 0.0};        // each foot's lowest sole corner (left, right), m
   Vec3 com = Vec3::Zero();                     // whole-body centre of mass, m
 };
 

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
+#include "motion/ground_feet.h"
 
 namespace kw {
 namespace {
@@ -96,19 +97,6 @@ void align_to_x(Motion& m) {
     p.root_position = turn * (p.root_position - start);
     p.rotations[0] = turn * p.rotations[0];
   }
-}
-
-void ground_feet(const Skeleton& skeleton, Motion& m) {
-  // the lowest sole point of each frame; the floor is its 10th percentile, so a few frames of
-  // capture noise below the floor do not lift the whole clip
-  std::vector<double> lowest;
-  for (const Pose& p : m.frames) {
-    const double z = lowest_foot_point(skeleton, forward_kinematics(skeleton, p));
-    lowest.push_back(z);
-  }
-  std::sort(lowest.begin(), lowest.end());
-  const double floor = lowest[lowest.size() / 10];
-  for (Pose& p : m.frames) p.root_position.z() -= floor;
 }
 
 }  // namespace

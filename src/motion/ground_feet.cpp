@@ -1,0 +1,116 @@
+#include "motion/ground_feet.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "character/character.h"
+#include "kinematics/foot_geometry.h"
+#include "kinematics/forward_kinematics.h"
+
+namespace kw {
+namespace {
+
+constexpr int kFeet[2] = {kFootL, kFootR};
+constexpr double kFlatM = 0.01;    // heel and toe corners within this: the sole is flat
+constexpr double kStillMps = 0.3;  // and the ankle slower than this: the foot stands
+constexpr double kWindowS = 0.3;   // the floor is followed over +- this (about a step)
+
+struct SoleHeights {
+  double heel, toe;  // the lower corner at each end, m
+};
+SoleHeights sole_heights(const Skeleton& skeleton, const GlobalPose& g, int foot) {
+  const auto c = box_corners(skeleton, g, foot);  // sole corners 0..3; odd: the toe end (+x)
+  return {std::min(c[0].z(), c[2].z()), std::min(c[1].z(), c[3].z())};
+}
+
+// The floor's height at each frame: the median sole height of the feet that stand flat and still
+// within the window, averaged over the window so the correction is smooth. Where no foot stands
+// flat in a window (a clip of running on the toes), the 10th percentile of the lowest sole point
+// there, which a few frames of capture noise below the floor do not move.
+std::vector<double> floor_heights(const Skeleton& skeleton, const Motion& m) {
+  const int n = m.size();
+  std::vector<GlobalPose> g(n);
+  for (int f = 0; f < n; ++f) g[f] = forward_kinematics(skeleton, m.frames[f]);
+  std::vector<std::vector<double>> standing(n);  // sole heights of the feet standing in frame f
+  std::vector<double> lowest(n);
+  for (int f = 0; f < n; ++f) {
+    lowest[f] = lowest_foot_point(skeleton, g[f]);
+    for (int foot : kFeet) {
+      const SoleHeights s = sole_heights(skeleton, g[f], foot);
+      const int a = std::max(0, f - 1), b = std::min(n - 1, f + 1);
+      const double speed =
+          b > a ? (g[b].positions[foot] - g[a].positions[foot]).norm() * m.fps / (b - a) : 0.0;
+      if (std::abs(s.heel - s.toe) <= kFlatM && speed <= kStillMps)
+        standing[f].push_back(0.5 * (s.heel + s.toe));
+    }
+  }
+  const int half = std::max(1, static_cast<int>(std::lround(kWindowS * m.fps)));
+  const auto window = [&](int f) {
+    return std::pair(std::max(0, f - half), std::min(n - 1, f + half));
+  };
+  std::vector<double> local(n);
+  for (int f = 0; f < n; ++f) {
+    const auto [a, b] = window(f);
+    std::vector<double> w;
+    for (int k = a; k <= b; ++k) w.insert(w.end(), standing[k].begin(), standing[k].end());
+    if (w.empty()) {
+      w.assign(lowest.begin() + a, lowest.begin() + b + 1);
+      std::nth_element(w.begin(), w.begin() + w.size() / 10, w.end());
+      local[f] = w[w.size() / 10];
+    } else {
+      std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+      local[f] = w[w.size() / 2];
+    }
+  }
+  std::vector<double> smooth(n);
+  for (int f = 0; f < n; ++f) {
+    const auto [a, b] = window(f);
+    double sum = 0.0;
+    for (int k = a; k <= b; ++k) sum += local[k];
+    smooth[f] = sum / (b - a + 1);
+  }
+  return smooth;
+}
+
+// Turns the foot about its lateral axis through the ankle (toe up if the toe end is below the
+// floor, heel up if the heel is) until that end is on the floor, or the sole is flat if the whole
+// foot is below it (then the leg is too long there, which no turn of the foot mends).
+void lift_sole(const Skeleton& skeleton, Pose& pose, int foot) {
+  const GlobalPose g = forward_kinematics(skeleton, pose);
+  const SoleHeights s0 = sole_heights(skeleton, g, foot);
+  if (std::min(s0.heel, s0.toe) >= 0.0) return;
+  const bool toe = s0.toe < s0.heel;
+  const Quat parent = g.orientations[skeleton[foot].parent];
+  const Quat global = g.orientations[foot];
+  const Vec3 lateral = global * Vec3::UnitY();
+  const auto turn = [&](double angle) {  // angle > 0 lifts the lower end
+    const Quat turned = Quat(Eigen::AngleAxisd(toe ? -angle : angle, lateral)) * global;
+    pose.rotations[foot] = (parent.conjugate() * turned).normalized();
+    const SoleHeights s = sole_heights(skeleton, forward_kinematics(skeleton, pose), foot);
+    return toe ? std::pair(s.toe, s.heel) : std::pair(s.heel, s.toe);  // (lower end, other end)
+  };
+  // bisection: turning it up to a quarter turn, the lower end rises and the other sinks
+  double lo = 0.0, hi = kPi / 2;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const auto [lower, other] = turn(mid);
+    (lower < 0.0 && lower < other ? lo : hi) = mid;
+  }
+  turn(hi);
+}
+
+}  // namespace
+
+void ground_feet(const Skeleton& skeleton, Motion& motion) {
+  if (motion.frames.empty()) return;
+  const std::vector<double> floor = floor_heights(skeleton, motion);
+  for (int f = 0; f < motion.size(); ++f) {
+    Pose& p = motion.frames[f];
+    p.root_position.z() -= floor[f];
+    for (int foot : kFeet) lift_sole(skeleton, p, foot);
+  }
+}
+
+}  // namespace kw

@@ -1,0 +1,19 @@
+// Putting a captured walk's feet on the character's floor (docs/design.md §4). The character's
+// foot is one rigid box from heel to toe tip; a person's foot bends at the toes. Retargeted
+// rotation for rotation, a push-off's heel rise turns the box about the ankle and sinks its toe
+// corner ~3 cm below the sole of the flat foot, and a capture's floor need not be level in the
+// clip's frame (CMU 02_01 rises 6 cm over 3 m). Both would leave the flat stance foot hovering.
+#pragma once
+
+#include "character/skeleton.h"
+#include "motion/motion.h"
+
+namespace kw {
+
+// Shifts every frame vertically so the feet that stand flat and still stand on z = 0 (the floor
+// followed over the clip, not fitted once), then turns any foot whose sole corner is still below
+// the floor about its own lateral axis through the ankle until that corner is on it: the push-off
+// pivots on the toe tip, the heel strike on the heel, as a rigid foot can.
+void ground_feet(const Skeleton& skeleton, Motion& motion);
+
+}  // namespace kw
