@@ -113,6 +113,7 @@ void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* mod
   o.rollout = w.rollout;
   o.rollout.push = {};
   o.rollout.on_frame = nullptr;
+  o.copy.knees = c.knee_bend;
   const ThetaSource theta = w.table ? ThetaSource(w.table) : ThetaSource(w.theta);
   PlaySession session(w.skeleton, model, w.reference, theta, o);
   session.walker().set_step_observer([&torques, &flight](const Simulation& sim) {

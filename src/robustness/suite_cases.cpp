@@ -82,9 +82,15 @@ std::vector<SuiteCase> make_suite_cases(const SuiteConfig& c) {
 
   add("upper_body_still", "upper_body", c.still_upper_body_seconds).kind =
       CaseKind::kStillUpperBody;
+  // the person's trunk and arms (issue 16: "the upper body driven by" the performance), then the
+  // whole performance as live play copies it, the knee bend too
   SuiteCase& play = add("upper_body_performance", "upper_body", 0.0);  // the file's length
   play.kind = CaseKind::kPerformance;
   play.performance_file = c.performance_file;
+  SuiteCase& knees = add("performance_knee_bend", "performance", 0.0);
+  knees.kind = CaseKind::kPerformance;
+  knees.performance_file = c.performance_file;
+  knees.knee_bend = true;
 
   SuiteCase& cmu = add("cmu_walk", "reference", c.cmu_seconds);
   cmu.kind = CaseKind::kOtherReference;

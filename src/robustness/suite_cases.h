@@ -81,7 +81,7 @@ struct CasePush {
 // One case: what it changes from the plain walk.
 struct SuiteCase {
   std::string name;   // unique, e.g. "push_left_100N_phase0.50"
-  std::string group;  // base, offset, push, contact, upper_body, reference
+  std::string group;  // base, offset, push, contact, upper_body, performance, reference
   CaseKind kind = CaseKind::kWalk;
   double length_s = 0.0;          // s to walk (push cases: nominal; the push's timing decides)
   ModulationParams p_offset;      // added to the suite's P (offset cases)
@@ -90,6 +90,8 @@ struct SuiteCase {
   double stiffness_factor = 1.0;  // contact stiffness × this
   std::string reference_file;     // kOtherReference: the BVH file
   std::string performance_file;   // kPerformance: the input file
+  bool knee_bend = false;         // kPerformance: the person's knee bend copied too (the walk
+                                  // lowered by their pelvis height), not only the upper body
 };
 
 // The four push directions in the heading frame, in the order the summary reports them.

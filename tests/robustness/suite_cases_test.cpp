@@ -14,15 +14,17 @@ int count_group(const std::vector<SuiteCase>& cases, const std::string& group) {
                                         [&](const SuiteCase& c) { return c.group == group; }));
 }
 
-// The standard suite is the one issue 16 specifies: 1 + 18 + 64 + 5 + 2 + 1 cases.
+// The standard suite is the one issue 16 specifies, 1 + 18 + 64 + 5 + 2 + 1 cases, and the whole
+// performance with its knee bend.
 TEST(SuiteCases, TheStandardListHasEveryGroup) {
   const std::vector<SuiteCase> cases = make_suite_cases(default_suite_config());
-  EXPECT_EQ(cases.size(), 91u);
+  EXPECT_EQ(cases.size(), 92u);
   EXPECT_EQ(count_group(cases, "base"), 1);
   EXPECT_EQ(count_group(cases, "offset"), 18);
   EXPECT_EQ(count_group(cases, "push"), 64);
   EXPECT_EQ(count_group(cases, "contact"), 5);
   EXPECT_EQ(count_group(cases, "upper_body"), 2);
+  EXPECT_EQ(count_group(cases, "performance"), 1);
   EXPECT_EQ(count_group(cases, "reference"), 1);
   std::set<std::string> names;
   for (const SuiteCase& c : cases) names.insert(c.name);
@@ -95,9 +97,10 @@ TEST(SuiteCases, ContactUpperBodyAndReferenceCases) {
       EXPECT_EQ(c.kind, CaseKind::kStillUpperBody);
       EXPECT_DOUBLE_EQ(c.length_s, 20.0);
     }
-    if (c.name == "upper_body_performance") {
+    if (c.name == "upper_body_performance" || c.name == "performance_knee_bend") {
       EXPECT_EQ(c.kind, CaseKind::kPerformance);
       EXPECT_NE(c.performance_file.find("performances/mixed.csv"), std::string::npos);
+      EXPECT_EQ(c.knee_bend, c.name == "performance_knee_bend");
     }
     if (c.group == "reference") {
       EXPECT_EQ(c.kind, CaseKind::kOtherReference);
