@@ -53,6 +53,15 @@ TEST(ReferenceDynamics, StandingStillNeedsTheBodyWeightUnderTheCentreOfMass) {
     EXPECT_NEAR(w.cop.y(), com.y(), 1e-9);
     EXPECT_NEAR(w.free_moment, 0.0, 1e-9);
     EXPECT_EQ(w.feet_in_contact, 2);
+    EXPECT_NEAR(w.sole_height_m[0], 0.0, 1e-9);  // both soles flat on the floor
+    EXPECT_NEAR(w.sole_height_m[1], 0.0, 1e-9);
+  }
+  // lifted 2 cm, each foot's lowest sole corner is 2 cm up
+  Pose up = standing();
+  up.root_position.z() += 0.02;
+  for (const FloorWrench& w : reference_dynamics(character(), still(up, 4)).wrenches) {
+    EXPECT_NEAR(w.sole_height_m[0], 0.02, 1e-9);
+    EXPECT_NEAR(w.sole_height_m[1], 0.02, 1e-9);
   }
 }
 
