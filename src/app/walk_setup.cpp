@@ -57,6 +57,8 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
   cmd->add_flag("--mean-step-velocity", a.mean_step_velocity,
                 "the velocity error's sagittal part against the reference step's mean velocity, "
                 "not the frame's");
+  cmd->add_flag("--swing-lift-airborne", a.swing_lift_airborne,
+                "rule 4 raises the swing ankle only once the swing foot has left the floor");
   cmd->add_flag("--quadratic-target", a.quadratic_target,
                 "the target moves on within a 30 Hz frame with its feed-forward acceleration, "
                 "reaching the next target at the frame's end (default: with its rate alone)");
@@ -132,6 +134,7 @@ ControllerBlock with_overrides(ControllerBlock b, const WalkArgs& a) {
   if (a.hold_swing_hip) b.extension_holds_swing_hip = true;
   if (a.quadratic_target) b.quadratic_target = true;
   if (a.mean_step_velocity) b.mean_step_velocity = true;
+  if (a.swing_lift_airborne) b.swing_lift_airborne = true;
   return b;
 }
 

@@ -305,8 +305,9 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const double e_rate = have_prev_error_ ? (e - swing_error_prev_) * fps : 0.0;
   swing_error_prev_ = e;
   have_prev_error_ = true;
-  const double delta = h * (th.swing_height_pos * e + th.swing_height_vel * e_rate) +
-                       th.swing_mid_lift * phase_sigma(t);
+  double delta = h * (th.swing_height_pos * e + th.swing_height_vel * e_rate) +
+                 th.swing_mid_lift * phase_sigma(t);
+  if (settings_.swing_lift_airborne && delta > 0.0 && sim.foot_contact[swing]) delta = 0.0;
   status_.swing_lift = delta;
   if (settings_.stance_height_servo > 0.0) {
     // the pelvis as high above the stance ankle as the reference's: the ankle moves up in the

@@ -57,6 +57,11 @@ struct ControllerSettings {
   // follows, so the velocity error is mostly the reference's surge and rule 3 cannot weigh it
   // (docs/walking.md, "The shipped default")
   bool mean_step_velocity = false;
+  // rule 4 raises the swing ankle only once the swing foot has left the floor: a captured walk's
+  // swing step begins in double support (the CMU walk: about four frames, the swing foot still
+  // pushing off), and its mid-swing lift then shortens a loaded leg and sinks the body
+  // (docs/walking.md, "Captured walks on a rigid foot")
+  bool swing_lift_airborne = false;
 };
 
 // The legacy controller with every feed-forward mend on.

@@ -80,13 +80,14 @@ ControllerBlock controller_block_from_json(const nlohmann::json& c, const jf::Wh
   b.stance_height_servo = number(c, where, "stance_height_servo", 0.0, 1.0);
   b.quadratic_target = flag(c, where, "quadratic_target");
   b.mean_step_velocity = flag(c, where, "mean_step_velocity");
+  b.swing_lift_airborne = flag(c, where, "swing_lift_airborne");
   if (others == OtherFields::kRefused)
     jf::known_fields(
         c, where,
         {"kt", "heading_gain", "feedforward_mended", "feedforward_mends", "compliance",
          "compliance_swing_leg_only", "compliance_touchdown_s", "compliance_before_touchdown_m",
          "flat_stance_foot", "extension_holds_swing_hip", "stance_height_servo", "quadratic_target",
-         "mean_step_velocity"});
+         "mean_step_velocity", "swing_lift_airborne"});
   return b;
 }
 
@@ -111,6 +112,7 @@ nlohmann::json to_json(const ControllerBlock& b) {
   if (b.stance_height_servo.value_or(0.0) > 0.0) j["stance_height_servo"] = *b.stance_height_servo;
   if (b.quadratic_target.value_or(false)) j["quadratic_target"] = true;
   if (b.mean_step_velocity.value_or(false)) j["mean_step_velocity"] = true;
+  if (b.swing_lift_airborne.value_or(false)) j["swing_lift_airborne"] = true;
   return j;
 }
 
@@ -126,6 +128,7 @@ ControllerBlock controller_block_of(const RolloutOptions& rollout) {
   b.stance_height_servo = c.stance_height_servo;
   b.quadratic_target = rollout.quadratic_target;
   b.mean_step_velocity = c.mean_step_velocity;
+  b.swing_lift_airborne = c.swing_lift_airborne;
   return b;
 }
 
@@ -140,6 +143,7 @@ void apply_controller_block(const ControllerBlock& b, RolloutOptions& rollout) {
   c.stance_height_servo = b.stance_height_servo.value_or(c.stance_height_servo);
   rollout.quadratic_target = b.quadratic_target.value_or(rollout.quadratic_target);
   c.mean_step_velocity = b.mean_step_velocity.value_or(c.mean_step_velocity);
+  c.swing_lift_airborne = b.swing_lift_airborne.value_or(c.swing_lift_airborne);
 }
 
 }  // namespace kw

@@ -10,7 +10,7 @@
 //    "compliance_before_touchdown_m": m in [0, 0.1],
 //    "flat_stance_foot": bool, "extension_holds_swing_hip": bool,
 //    "stance_height_servo": fraction in [0, 1], "quadratic_target": bool,
-//    "mean_step_velocity": bool}
+//    "mean_step_velocity": bool, "swing_lift_airborne": bool}
 #pragma once
 
 #include <optional>
@@ -35,6 +35,7 @@ struct ControllerBlock {
   std::optional<double> stance_height_servo = std::nullopt;
   std::optional<bool> quadratic_target = std::nullopt;  // RolloutOptions::quadratic_target
   std::optional<bool> mean_step_velocity = std::nullopt;
+  std::optional<bool> swing_lift_airborne = std::nullopt;
 };
 
 // Which fields a block's object may hold besides its own.

@@ -232,3 +232,7 @@ add_test(NAME cli.runtime_links_no_optimiser
 add_test(NAME cli.walk_mean_step_velocity COMMAND kinectwalker walk --seconds 0.5 --json --mean-step-velocity)
 set_tests_properties(cli.walk_mean_step_velocity PROPERTIES PASS_REGULAR_EXPRESSION
   "\"kt\":400\\.0,\"mean_step_velocity\":true}")
+# --swing-lift-airborne: rule 4's lift only after the swing foot's lift-off, recorded likewise
+add_test(NAME cli.walk_swing_lift_airborne COMMAND kinectwalker walk --seconds 0.5 --json --swing-lift-airborne)
+set_tests_properties(cli.walk_swing_lift_airborne PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"kt\":400\\.0,\"swing_lift_airborne\":true}")

@@ -95,6 +95,33 @@ TEST(WalkingController, LowSwingFootIsLifted) {
   EXPECT_GT(lift, 0.01);
 }
 
+// swing_lift_airborne: rule 4's lift waits for the swing foot to leave the floor (a captured
+// walk's swing step begins in double support); in the air it lifts as before
+TEST(WalkingController, SwingLiftWaitsForTheSwingFootToLeaveTheFloor) {
+  const int k = mid_right_swing();
+  Theta lift = baseline_theta();
+  lift.swing_mid_lift = 0.05;
+  const auto swing_ankle_below_pelvis = [&](bool airborne_only, bool on_floor) {
+    ControllerSettings settings;
+    settings.swing_lift_airborne = airborne_only;
+    WalkingController c(character(), walk(), settings);
+    c.reset(k);
+    SimulatedFrame sim = on_reference(k);
+    sim.foot_contact = {true, on_floor};
+    const GlobalPose t = forward_kinematics(character(), c.update(sim, lift));
+    return t.positions[kPelvis].z() - t.positions[kFootR].z();
+  };
+  Theta none = lift;
+  none.swing_mid_lift = 0.0;
+  WalkingController plain(character(), walk());
+  plain.reset(k);
+  const GlobalPose p = forward_kinematics(character(), plain.update(on_reference(k), none));
+  const double unlifted = p.positions[kPelvis].z() - p.positions[kFootR].z();
+  EXPECT_LT(swing_ankle_below_pelvis(false, true), unlifted - 0.04);  // the 2010 rule: lifted
+  EXPECT_LT(swing_ankle_below_pelvis(true, false), unlifted - 0.04);  // in the air: lifted
+  EXPECT_NEAR(swing_ankle_below_pelvis(true, true), unlifted, 1e-9);  // on the floor: not
+}
+
 TEST(WalkingController, FasterBodyTipsTheStanceFootToesDown) {
   const int k = mid_right_swing();
   const GlobalPose nominal = target_after(on_reference(k), k);

@@ -43,7 +43,8 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
                   {"flat_stance_foot", true},
                   {"extension_holds_swing_hip", true},
                   {"stance_height_servo", 0.5},
-                  {"mean_step_velocity", true}};
+                  {"mean_step_velocity", true},
+                  {"swing_lift_airborne", true}};
   const ControllerBlock b = controller_block_from_json(j, kWhere, OtherFields::kRefused);
   EXPECT_EQ(to_json(b), j);
   RolloutOptions rollout;
@@ -59,6 +60,7 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
   EXPECT_TRUE(rollout.controller.extension_holds_swing_hip);
   EXPECT_EQ(rollout.controller.stance_height_servo, 0.5);
   EXPECT_TRUE(rollout.controller.mean_step_velocity);
+  EXPECT_TRUE(rollout.controller.swing_lift_airborne);
   EXPECT_EQ(to_json(controller_block_of(rollout)), j);
 }
 
