@@ -129,9 +129,8 @@ ReferenceDynamics reference_dynamics(const Skeleton& sk, const Motion& motion,
       const auto after = box_corners(sk, global[f + 1], foot);
       const bool detected = side == 0 ? contacts.left[f] : contacts.right[f];
       bool down = false;
-      w.sole_height_m[side] = corners[0].z();
+      w.sole_height_m[side] = sole_heights(sk, global[f], foot).lowest();
       for (int i = 0; i < 4; ++i) {
-        w.sole_height_m[side] = std::min(w.sole_height_m[side], corners[i].z());
         const Vec2 c(corners[i].x(), corners[i].y());
         all_corners.push_back(c);
         bool on = detected;

@@ -17,6 +17,11 @@ std::array<Vec3, 8> box_corners(const Skeleton& skeleton, const GlobalPose& g, i
   return c;
 }
 
+SoleHeights sole_heights(const Skeleton& skeleton, const GlobalPose& g, int foot) {
+  const auto c = box_corners(skeleton, g, foot);  // sole corners 0..3; odd: the toe end (+x)
+  return {std::min(c[0].z(), c[2].z()), std::min(c[1].z(), c[3].z())};
+}
+
 double lowest_foot_point(const Skeleton& skeleton, const GlobalPose& g) {
   double z = 1e300;
   for (int foot : {kFootL, kFootR})

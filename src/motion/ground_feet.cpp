@@ -17,14 +17,6 @@ constexpr double kFlatM = 0.01;    // heel and toe corners within this: the sole
 constexpr double kStillMps = 0.3;  // and the ankle slower than this: the foot stands
 constexpr double kWindowS = 0.3;   // the floor is followed over +- this (about a step)
 
-struct SoleHeights {
-  double heel, toe;  // the lower corner at each end, m
-};
-SoleHeights sole_heights(const Skeleton& skeleton, const GlobalPose& g, int foot) {
-  const auto c = box_corners(skeleton, g, foot);  // sole corners 0..3; odd: the toe end (+x)
-  return {std::min(c[0].z(), c[2].z()), std::min(c[1].z(), c[3].z())};
-}
-
 // The floor's height at each frame: the median sole height of the feet that stand flat and still
 // within the window, averaged over the window so the correction is smooth. Where no foot stands
 // flat in a window (a clip of running on the toes), the 10th percentile of the lowest sole point
@@ -78,27 +70,27 @@ std::vector<double> floor_heights(const Skeleton& skeleton, const Motion& m) {
 // floor, heel up if the heel is) until that end is on the floor, or the sole is flat if the whole
 // foot is below it (then the leg is too long there, which no turn of the foot mends).
 void lift_sole(const Skeleton& skeleton, Pose& pose, int foot) {
-  const GlobalPose g = forward_kinematics(skeleton, pose);
+  GlobalPose g = forward_kinematics(skeleton, pose);
   const SoleHeights s0 = sole_heights(skeleton, g, foot);
-  if (std::min(s0.heel, s0.toe) >= 0.0) return;
+  if (s0.lowest() >= 0.0) return;
   const bool toe = s0.toe < s0.heel;
-  const Quat parent = g.orientations[skeleton[foot].parent];
   const Quat global = g.orientations[foot];
   const Vec3 lateral = global * Vec3::UnitY();
-  const auto turn = [&](double angle) {  // angle > 0 lifts the lower end
-    const Quat turned = Quat(Eigen::AngleAxisd(toe ? -angle : angle, lateral)) * global;
-    pose.rotations[foot] = (parent.conjugate() * turned).normalized();
-    const SoleHeights s = sole_heights(skeleton, forward_kinematics(skeleton, pose), foot);
-    return toe ? std::pair(s.toe, s.heel) : std::pair(s.heel, s.toe);  // (lower end, other end)
+  // the foot turns about its ankle, its frame's origin: only its orientation changes
+  const auto turned = [&](double angle) {  // angle > 0 lifts the lower end
+    return Quat(Eigen::AngleAxisd(toe ? -angle : angle, lateral)) * global;
   };
   // bisection: turning it up to a quarter turn, the lower end rises and the other sinks
   double lo = 0.0, hi = kPi / 2;
   for (int i = 0; i < 30; ++i) {
     const double mid = 0.5 * (lo + hi);
-    const auto [lower, other] = turn(mid);
+    g.orientations[foot] = turned(mid);
+    const SoleHeights s = sole_heights(skeleton, g, foot);
+    const double lower = toe ? s.toe : s.heel, other = toe ? s.heel : s.toe;
     (lower < 0.0 && lower < other ? lo : hi) = mid;
   }
-  turn(hi);
+  const Quat parent = g.orientations[skeleton[foot].parent];
+  pose.rotations[foot] = (parent.conjugate() * turned(hi)).normalized();
 }
 
 }  // namespace

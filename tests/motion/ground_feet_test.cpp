@@ -20,12 +20,8 @@ const Skeleton& character() {
   return sk;
 }
 
-struct Sole {
-  double heel, toe;
-};
-Sole sole(const Pose& p, int foot) {
-  const auto c = box_corners(character(), forward_kinematics(character(), p), foot);
-  return {std::min(c[0].z(), c[2].z()), std::min(c[1].z(), c[3].z())};
+SoleHeights sole(const Pose& p, int foot) {
+  return sole_heights(character(), forward_kinematics(character(), p), foot);
 }
 
 // The largest distance from the floor of a foot standing flat and still, over the clip.
@@ -33,7 +29,7 @@ double worst_flat_stance(const Motion& m) {
   double worst = 0.0;
   for (int f = 1; f + 1 < m.size(); ++f)
     for (int foot : {kFootL, kFootR}) {
-      const Sole s = sole(m.frames[f], foot);
+      const SoleHeights s = sole(m.frames[f], foot);
       const Vec3 a = forward_kinematics(character(), m.frames[f - 1]).positions[foot];
       const Vec3 b = forward_kinematics(character(), m.frames[f + 1]).positions[foot];
       const double speed = (b - a).norm() * m.fps / 2;
