@@ -93,10 +93,31 @@ void lift_sole(const Skeleton& skeleton, Pose& pose, int foot) {
   pose.rotations[foot] = (parent.conjugate() * turned(hi)).normalized();
 }
 
+// Levels the foot about its long axis: the heel-to-toe axis keeps its direction (yaw and pitch),
+// the lateral axis is made horizontal. The box has no subtalar joint, so a captured foot's
+// inversion or eversion (CMU 02_01: ~20 degrees in stance, one or the other) would stand it on
+// one edge, where its centre of pressure has no width and one corner cannot hold its yaw.
+void level_sole(const Skeleton& skeleton, Pose& pose, int foot) {
+  const GlobalPose g = forward_kinematics(skeleton, pose);
+  const Quat global = g.orientations[foot];
+  const Vec3 x = global * Vec3::UnitX();
+  const Vec3 lateral = kUp.cross(x);
+  if (lateral.norm() < 1e-6) return;  // the foot points straight up or down: no roll to take
+  const Vec3 y = lateral.normalized();
+  Mat3 r;
+  r.col(0) = x.normalized();
+  r.col(1) = y;
+  r.col(2) = r.col(0).cross(y);
+  const Quat parent = g.orientations[skeleton[foot].parent];
+  pose.rotations[foot] = (parent.conjugate() * Quat(r)).normalized();
+}
+
 }  // namespace
 
 void ground_feet(const Skeleton& skeleton, Motion& motion) {
   if (motion.frames.empty()) return;
+  for (Pose& p : motion.frames)
+    for (int foot : kFeet) level_sole(skeleton, p, foot);
   const std::vector<double> floor = floor_heights(skeleton, motion);
   for (int f = 0; f < motion.size(); ++f) {
     Pose& p = motion.frames[f];

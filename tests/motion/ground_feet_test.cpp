@@ -39,6 +39,13 @@ double worst_flat_stance(const Motion& m) {
   return worst;
 }
 
+// How far one side of the sole stands above the other (heel pair and toe pair), m: 0 for a
+// foot level across its width.
+double roll_height(const Pose& p, int foot) {
+  const auto c = box_corners(character(), forward_kinematics(character(), p), foot);
+  return std::max(std::abs(c[0].z() - c[2].z()), std::abs(c[1].z() - c[3].z()));
+}
+
 double lowest_corner(const Motion& m) {
   double z = 1e9;
   for (const Pose& p : m.frames)
@@ -85,6 +92,30 @@ TEST(GroundFeet, TurnsAToeThroughTheFloorOntoIt) {
   }
 }
 
+// A foot rolled onto its edge about its long axis (a captured inversion) is levelled: the long
+// axis keeps its direction (yaw and pitch), the sole is level across its width.
+TEST(GroundFeet, LevelsAFootRolledOntoItsEdge) {
+  const double flat = flat_foot_ankle_height(character());
+  Pose p = Pose::rest(character(), {0, 0, 0});
+  p.root_position.z() = flat - forward_kinematics(character(), p).positions[kFootL].z();
+  p.rotations[kShinR] = hinge_rotation(character()[kShinR].hinge_axis, 0.8);  // a swing foot
+  const Quat turned = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())) *           // toe out
+                      Quat(Eigen::AngleAxisd(0.2, Vec3::UnitY())) *           // toe down
+                      Quat(Eigen::AngleAxisd(0.35, Vec3::UnitX()));           // rolled 20 degrees
+  const GlobalPose g = forward_kinematics(character(), p);
+  p.rotations[kFootR] = g.orientations[kShinR].conjugate() * turned;
+  ASSERT_GT(roll_height(p, kFootR), 0.02);
+  const Vec3 axis = forward_kinematics(character(), p).orientations[kFootR] * Vec3::UnitX();
+  Motion m;
+  m.fps = 30;
+  m.frames.assign(10, p);
+  ground_feet(character(), m);
+  const GlobalPose after = forward_kinematics(character(), m.frames[5]);
+  EXPECT_LT(roll_height(m.frames[5], kFootR), 1e-9);
+  EXPECT_LT((after.orientations[kFootR] * Vec3::UnitX() - axis).norm(), 1e-9);
+  EXPECT_NEAR(sole(m.frames[5], kFootL).heel, 0.0, 1e-6);  // the other foot still stands
+}
+
 // The CMU walk: its flat stance feet hovered 2.5-3.5 cm above the floor where the 10th
 // percentile of the lowest sole point (the sunken toe corners of its push-offs) put it.
 TEST(GroundFeet, CmuWalksFlatStanceFeetStandOnTheFloor) {
@@ -93,6 +124,11 @@ TEST(GroundFeet, CmuWalksFlatStanceFeetStandOnTheFloor) {
   const Motion m = load_motion_bvh(character(), path);
   EXPECT_LT(worst_flat_stance(m), 0.006);
   EXPECT_GT(lowest_corner(m), -0.006);
+  // and level across their width: retargeted as captured, one side stood ~4 cm above the other
+  double worst_roll = 0.0;
+  for (const Pose& p : m.frames)
+    for (int foot : {kFootL, kFootR}) worst_roll = std::max(worst_roll, roll_height(p, foot));
+  EXPECT_LT(worst_roll, 1e-6);
 }
 
 }  // namespace
