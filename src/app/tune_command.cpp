@@ -43,6 +43,7 @@ struct TuneArgs {
   double training_peak_torque = 0.0;    // N m: its plain walk's peak torque scored above this
   double training_flight = 0.0;         // per percent of a walked case's steps in the air
   std::vector<double> training_crouch;  // m: crouched walks added to the training suite
+  bool training_lean = false;           // a scripted leaning upper body added to it
 };
 
 // the references θ is scored on: the one of the walk options, then P + each --also offset, then
@@ -104,7 +105,7 @@ void run_tune(const TuneArgs& a) {
   WalkSetup suite_setup = a.training_suite ? make_walk_setup(a.walk) : WalkSetup{};
   const SuiteWorld suite = a.training_suite ? make_suite_world(suite_setup, a.walk) : SuiteWorld{};
   const std::vector<SuiteCase> training =
-      a.training_suite ? training_suite_cases(a.training_pushes, a.training_crouch)
+      a.training_suite ? training_suite_cases(a.training_pushes, a.training_crouch, a.training_lean)
                        : std::vector<SuiteCase>{};
   const auto score = [&](const Theta& theta) {
     double E = 0.0;
@@ -146,6 +147,7 @@ void run_tune(const TuneArgs& a) {
     if (a.training_peak_torque > 0) file.record["training_peak_torque_nm"] = a.training_peak_torque;
     if (a.training_flight > 0) file.record["training_flight_score"] = a.training_flight;
     if (!a.training_crouch.empty()) file.record["training_crouch_m"] = a.training_crouch;
+    if (a.training_lean) file.record["training_lean"] = true;
   }
   write_theta_file(a.out, file);
   std::printf("%s\n", to_json(file).dump().c_str());
@@ -192,6 +194,9 @@ void add_tune_command(CLI::App& app) {
                   "0.06,0.12: a person's knee bend)")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 0.3));
+  cmd->add_flag("--training-lean", args->training_lean,
+                "add a scripted person leaning their trunk sideways and forward (15 s, driving the "
+                "upper body as play does; not the suite's routine) to the training suite");
   cmd->add_option("--training-phases", args->training_pushes.phases,
                   "the step phases its pushes start at (default 0.1,0.6)")
       ->delimiter(',')

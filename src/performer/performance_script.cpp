@@ -175,7 +175,14 @@ PerformanceKey performance_key_at(const std::vector<PerformanceKey>& keys, doubl
 std::vector<PersonFrame> render_performance(const Skeleton& sk, const std::string& name,
                                             const VirtualCamera& camera, double noise_m,
                                             unsigned seed) {
-  const std::vector<PerformanceKey> keys = performance_keys(name);
+  return render_performance_keys(sk, performance_keys(name), camera, noise_m, seed);
+}
+
+std::vector<PersonFrame> render_performance_keys(const Skeleton& sk,
+                                                 const std::vector<PerformanceKey>& keys,
+                                                 const VirtualCamera& camera, double noise_m,
+                                                 unsigned seed) {
+  if (keys.size() < 2) throw std::invalid_argument("render_performance_keys: needs two keys");
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, noise_m);
   std::vector<PersonFrame> frames;

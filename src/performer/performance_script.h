@@ -45,5 +45,10 @@ std::vector<std::vector<double>> performance_qpos(const Skeleton& skeleton, cons
 std::vector<PersonFrame> render_performance(const Skeleton& skeleton, const std::string& name,
                                             const VirtualCamera& camera = {},
                                             double noise_m = 0.004, unsigned seed = 1);
+// The same for any keys (at least two, the first at t = 0, standing still for 1.5 s).
+std::vector<PersonFrame> render_performance_keys(const Skeleton& skeleton,
+                                                 const std::vector<PerformanceKey>& keys,
+                                                 const VirtualCamera& camera = {},
+                                                 double noise_m = 0.004, unsigned seed = 1);
 
 }  // namespace kw

@@ -106,15 +106,19 @@ void run_walk(const SuiteWorld& w, const SuiteCase& c, const mjModel* model,
 }
 
 // a performance drives the upper body through the live loop, as `kw play --fast` does
-void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* model, CaseResult& r,
-                     StepTorques& torques, StepFlight& flight) {
-  FileSource file(c.performance_file, InputFormat::kAuto, false);
+void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* model,
+                     const Theta* candidate, CaseResult& r, StepTorques& torques,
+                     StepFlight& flight) {
+  FileSource file = c.performance ? FileSource(*c.performance, false)
+                                  : FileSource(c.performance_file, InputFormat::kAuto, false);
   PlayOptions o;
   o.rollout = w.rollout;
   o.rollout.push = {};
   o.rollout.on_frame = nullptr;
   o.copy.knees = c.knee_bend;
-  const ThetaSource theta = w.table ? ThetaSource(w.table) : ThetaSource(w.theta);
+  const ThetaSource theta = candidate ? ThetaSource(*candidate)
+                            : w.table ? ThetaSource(w.table)
+                                      : ThetaSource(w.theta);
   PlaySession session(w.skeleton, model, w.reference, theta, o);
   session.walker().set_step_observer([&torques, &flight](const Simulation& sim) {
     torques.record(sim);
@@ -144,9 +148,9 @@ CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c, const Theta* 
   r.group = c.group;
   r.length_s = c.length_s;
   // a case whose file is absent is listed, skipped, with the reason
-  const std::string* file = c.kind == CaseKind::kPerformance      ? &c.performance_file
-                            : c.kind == CaseKind::kOtherReference ? &c.reference_file
-                                                                  : nullptr;
+  const std::string* file = c.kind == CaseKind::kPerformance && !c.performance ? &c.performance_file
+                            : c.kind == CaseKind::kOtherReference              ? &c.reference_file
+                                                                               : nullptr;
   if (file && (file->empty() || !std::filesystem::exists(*file))) {
     r.skipped = true;
     r.skip_reason = file->empty() ? std::string("no file given") : *file + " is absent";
@@ -158,8 +162,7 @@ CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c, const Theta* 
   StepTorques torques;
   StepFlight flight;
   if (c.kind == CaseKind::kPerformance) {
-    if (candidate) throw std::invalid_argument("run_suite_case: a performance case takes no θ");
-    run_performance(w, c, model, r, torques, flight);
+    run_performance(w, c, model, candidate, r, torques, flight);
   } else {
     const bool offset = c.p_offset.x != 0.0 || c.p_offset.y != 0.0 || c.p_offset.z != 0.0;
     const Theta theta = candidate           ? *candidate

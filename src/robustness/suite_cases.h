@@ -11,10 +11,12 @@
 //   reference   the CMU walk as the reference (skipped when the shared data is absent).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/conventions.h"
+#include "input/performance.h"
 #include "reference/modulated_reference.h"
 
 namespace kw {
@@ -90,8 +92,10 @@ struct SuiteCase {
   double stiffness_factor = 1.0;  // contact stiffness × this
   std::string reference_file;     // kOtherReference: the BVH file
   std::string performance_file;   // kPerformance: the input file
-  bool knee_bend = false;         // kPerformance: the person's knee bend copied too (the walk
-                                  // lowered by their pelvis height), not only the upper body
+  // kPerformance: the input in memory instead of a file (the training suite's scripted lean)
+  std::shared_ptr<const Performance> performance;
+  bool knee_bend = false;  // kPerformance: the person's knee bend copied too (the walk
+                           // lowered by their pelvis height), not only the upper body
 };
 
 // The four push directions in the heading frame, in the order the summary reports them.

@@ -3,13 +3,46 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <utility>
 
+#include "character/character.h"
+#include "performer/performance_script.h"
 #include "robustness/suite_cases.h"
 
 namespace kw {
+namespace {
+
+PerformanceKey key(double t, double lean_left, double lean_forward, double arm_raise_left = 0.0) {
+  PerformanceKey k;
+  k.t = t;
+  k.lean_left = lean_left;
+  k.lean_forward = lean_forward;
+  k.arm_raise_left = arm_raise_left;
+  return k;
+}
+
+}  // namespace
+
+std::vector<PerformanceKey> training_lean_keys(double scale, bool mirrored) {
+  // after the 1.5 s calibration stand: right 18 degrees, left 10, forward 15, left 18 with the
+  // left arm half raised, back 8 and right 10 together, upright; each reached in 1 s and held
+  // 1-1.5 s (the suite's routine leans 15 degrees left first, holds 1 s, and repeats)
+  std::vector<PerformanceKey> keys{key(0, 0, 0),         key(1.5, 0, 0),     key(2.5, -18, 0),
+                                   key(4.0, -18, 0),     key(5.0, 10, 0),    key(6.0, 10, 0),
+                                   key(7.0, 0, 15),      key(8.0, 0, 15),    key(9.0, 18, 0, 60),
+                                   key(10.5, 18, 0, 60), key(11.5, -10, -8), key(12.5, -10, -8),
+                                   key(13.5, 0, 0),      key(15.0, 0, 0)};
+  for (PerformanceKey& k : keys) {
+    k.lean_left *= mirrored ? -scale : scale;
+    k.lean_forward *= scale;
+    if (mirrored) std::swap(k.arm_raise_left, k.arm_raise_right);
+  }
+  return keys;
+}
 
 std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes,
-                                            const std::vector<double>& crouches_m) {
+                                            const std::vector<double>& crouches_m, bool lean) {
   SuiteConfig c;
   // a long plain walk: a θ that walks every perturbed case but not a stable cycle is no gain
   // (a third round without it fell in the 120 s walk at 30.5 s, docs/walking.md)
@@ -35,6 +68,25 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes,
     s.group = "offset";
     s.length_s = c.offset_seconds;
     s.p_offset.y = -crouch;
+    cases.push_back(std::move(s));
+  }
+  // three leans: one passes or falls by a hair (a θ 0.1 % from the default walks the plain one
+  // the default falls in), three together weigh how far a lean is held
+  const Skeleton sk = lean ? make_character() : Skeleton{};
+  for (const auto& [name, scale, mirrored] :
+       {std::tuple{"training_lean", 1.0, false}, std::tuple{"training_lean_mirrored", 1.15, true},
+        std::tuple{"training_lean_x1.3", 1.3, false}}) {
+    if (!lean) break;
+    auto perf = std::make_shared<Performance>();
+    perf->frames = render_performance_keys(sk, training_lean_keys(scale, mirrored));
+    perf->format = "routine";
+    perf->source = name;
+    SuiteCase s;
+    s.name = name;
+    s.group = "upper_body";
+    s.kind = CaseKind::kPerformance;
+    s.length_s = perf->frames.size() / kPoseRateHz;
+    s.performance = std::move(perf);
     cases.push_back(std::move(s));
   }
   return cases;

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "performer/performance_script.h"
 #include "robustness/case_runner.h"
 
 namespace kw {
@@ -23,8 +24,18 @@ struct TrainingPushes {
 // each), frictions 0.7 and 1.2 (8 s): with the default pushes 17 cases, ~170 s of walking.
 // Each of `crouches_m` adds a walk of the reference lowered that much (P_y, 8 s): a person's
 // knee bend in live play lowers it up to 15 cm (docs/walking.md, "Crouched walks").
+// With `lean`, a scripted person leaning their trunk sideways and forward drives the upper body
+// for 15 s, three times (training_lean_keys: as written, mirrored × 1.15, × 1.3; not the suite's
+// routine, whose mixed performance stays a test):
+// a leaning upper body moves the centre of mass as no offset of the reference does while walking
+// (docs/walking.md, "The performance case split").
 std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {},
-                                            const std::vector<double>& crouches_m = {});
+                                            const std::vector<double>& crouches_m = {},
+                                            bool lean = false);
+
+// The training lean's keys (performer/performance_script.h), its angles × `scale`, left and right
+// swapped if `mirrored`.
+std::vector<PerformanceKey> training_lean_keys(double scale = 1.0, bool mirrored = false);
 
 // Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 0 for a case walked
 // to its end: below 1000 only if every case walks; each case walked with `theta`. With

@@ -4,24 +4,14 @@
 
 #include "character/character.h"
 #include "motion/retarget.h"
+#include "support/suite_world.h"
 #include "support/test_data.h"
 
 namespace kw {
 namespace {
 
-// the base walk and the baseline θ, as `kw robustness` sets them up without options
-SuiteWorld make_world() {
-  SuiteWorld w;
-  w.skeleton = make_character();
-  w.model = load_model(make_mjcf(w.skeleton, w.world));
-  w.base_walk = load_motion_bvh(w.skeleton, test::project_data("base_walk.bvh"));
-  w.reference = std::make_shared<const ReferenceMotion>(w.skeleton, w.base_walk);
-  w.theta = baseline_theta();
-  return w;
-}
-
 const SuiteWorld& world() {
-  static const SuiteWorld w = make_world();
+  static const SuiteWorld w = test::base_walk_suite_world();
   return w;
 }
 

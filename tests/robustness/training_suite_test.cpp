@@ -6,7 +6,11 @@
 
 #include "character/character.h"
 #include "motion/retarget.h"
+#include "params/controller_block.h"
+#include "params/theta_file.h"
+#include "performer/performance_script.h"
 #include "robustness/suite_cases.h"
+#include "support/suite_world.h"
 #include "support/test_data.h"
 
 namespace kw {
@@ -69,12 +73,62 @@ TEST(TrainingSuite, CrouchesAreLoweredReferences) {
   EXPECT_EQ(cases[cases.size() - 2].name, "crouch_6cm");
 }
 
+// a leaning person drives the upper body (live play's path), three variants in memory, none a
+// standard case: the suite's mixed performance stays a test
+TEST(TrainingSuite, LeansDriveTheUpperBodyAndAreNotTheSuitesRoutine) {
+  const std::vector<SuiteCase> cases = training_suite_cases({}, {}, true);
+  ASSERT_EQ(cases.size(), 20u);
+  std::set<std::string> standard;
+  for (const SuiteCase& c : make_suite_cases(default_suite_config())) standard.insert(c.name);
+  for (size_t i = 17; i < cases.size(); ++i) {
+    const SuiteCase& c = cases[i];
+    EXPECT_EQ(standard.count(c.name), 0u) << c.name;
+    EXPECT_EQ(c.kind, CaseKind::kPerformance);
+    EXPECT_EQ(c.group, "upper_body");
+    EXPECT_TRUE(c.performance_file.empty());
+    ASSERT_TRUE(c.performance);
+    EXPECT_NEAR(c.length_s, 15.0, 0.05) << c.name;
+    EXPECT_FALSE(c.knee_bend);
+  }
+  // as written, mirrored x 1.15, x 1.3: the first sideways lean goes right, then left when mirrored
+  const auto plain = training_lean_keys(), mirrored = training_lean_keys(1.15, true);
+  ASSERT_EQ(plain.size(), mirrored.size());
+  EXPECT_EQ(plain[2].lean_left, -18.0);
+  EXPECT_NEAR(mirrored[2].lean_left, 18.0 * 1.15, 1e-12);
+  EXPECT_NEAR(mirrored[6].lean_forward, 15.0 * 1.15, 1e-12);
+  EXPECT_EQ(mirrored[8].arm_raise_right, 60.0);
+  EXPECT_EQ(mirrored[8].arm_raise_left, 0.0);
+  EXPECT_EQ(training_suite_cases().size(), 17u);  // off unless asked for
+}
+
+// a performance case in memory runs with the tuner's candidate θ, not the world's
+TEST(TrainingSuite, APerformanceCaseWalksWithTheCandidate) {
+  SuiteWorld w = test::base_walk_suite_world();
+  // the shipped default and its controller (the old baseline at Kt 120 falls with any live upper
+  // body within seconds)
+  const ThetaFile shipped = read_theta_file(test::project_data("theta/default.json"));
+  apply_controller_block(shipped.controller, w.rollout);
+  auto perf = std::make_shared<Performance>();
+  PerformanceKey still, lean;
+  lean.t = 1.5;
+  lean.lean_forward = 5.0;
+  still.t = 4.5;
+  perf->frames = render_performance_keys(w.skeleton, {PerformanceKey{}, lean, still});
+  SuiteCase c;
+  c.name = "lean";
+  c.group = "upper_body";
+  c.kind = CaseKind::kPerformance;
+  c.performance = perf;
+  const Theta zero = Theta::from_array({});
+  const CaseResult walked = run_suite_case(w, c, &shipped.theta);
+  EXPECT_FALSE(walked.fell) << walked.fall_reason;
+  EXPECT_NEAR(walked.walked_s, 4.5, 0.1);
+  // every gain zero falls: the two runs differ by their candidate alone
+  EXPECT_TRUE(run_suite_case(w, c, &zero).fell);
+}
+
 TEST(TrainingSuite, AFallScoresOverAThousandAWalkedCaseNothing) {
-  SuiteWorld w;
-  w.skeleton = make_character();
-  w.model = load_model(make_mjcf(w.skeleton, w.world));
-  w.base_walk = load_motion_bvh(w.skeleton, test::project_data("base_walk.bvh"));
-  w.reference = std::make_shared<const ReferenceMotion>(w.skeleton, w.base_walk);
+  SuiteWorld w = test::base_walk_suite_world();
   SuiteCase walk;
   walk.name = "walk";
   walk.group = "base";
