@@ -97,8 +97,8 @@ void lift_sole(const Skeleton& skeleton, Pose& pose, int foot) {
 // the lateral axis is made horizontal. The box has no subtalar joint, so a captured foot's
 // inversion or eversion (CMU 02_01: ~20 degrees in stance, one or the other) would stand it on
 // one edge, where its centre of pressure has no width and one corner cannot hold its yaw.
-void level_sole(const Skeleton& skeleton, Pose& pose, int foot) {
-  const GlobalPose g = forward_kinematics(skeleton, pose);
+// `g` is the pose's forward kinematics; levelling one foot leaves the other's frames as they are.
+void level_sole(const Skeleton& skeleton, const GlobalPose& g, Pose& pose, int foot) {
   const Quat global = g.orientations[foot];
   const Vec3 x = global * Vec3::UnitX();
   const Vec3 lateral = kUp.cross(x);
@@ -116,8 +116,10 @@ void level_sole(const Skeleton& skeleton, Pose& pose, int foot) {
 
 void ground_feet(const Skeleton& skeleton, Motion& motion) {
   if (motion.frames.empty()) return;
-  for (Pose& p : motion.frames)
-    for (int foot : kFeet) level_sole(skeleton, p, foot);
+  for (Pose& p : motion.frames) {
+    const GlobalPose g = forward_kinematics(skeleton, p);
+    for (int foot : kFeet) level_sole(skeleton, g, p, foot);
+  }
   const std::vector<double> floor = floor_heights(skeleton, motion);
   for (int f = 0; f < motion.size(); ++f) {
     Pose& p = motion.frames[f];

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <tuple>
 #include <utility>
 
 #include "character/character.h"
@@ -41,6 +40,25 @@ std::vector<PerformanceKey> training_lean_keys(double scale, bool mirrored) {
   return keys;
 }
 
+namespace {
+
+// the scripted lean as a performance case in memory, trunk and arms copied
+SuiteCase lean_case(const Skeleton& sk, const std::string& name, double scale, bool mirrored) {
+  auto perf = std::make_shared<Performance>();
+  perf->frames = render_performance_keys(sk, training_lean_keys(scale, mirrored));
+  perf->format = "routine";
+  perf->source = name;
+  SuiteCase s;
+  s.name = name;
+  s.group = "upper_body";
+  s.kind = CaseKind::kPerformance;
+  s.length_s = perf->frames.size() / kPoseRateHz;
+  s.performance = std::move(perf);
+  return s;
+}
+
+}  // namespace
+
 std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes,
                                             const std::vector<double>& crouches_m, bool lean) {
   SuiteConfig c;
@@ -72,22 +90,11 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes,
   }
   // three leans: one passes or falls by a hair (a θ 0.1 % from the default walks the plain one
   // the default falls in), three together weigh how far a lean is held
-  const Skeleton sk = lean ? make_character() : Skeleton{};
-  for (const auto& [name, scale, mirrored] :
-       {std::tuple{"training_lean", 1.0, false}, std::tuple{"training_lean_mirrored", 1.15, true},
-        std::tuple{"training_lean_x1.3", 1.3, false}}) {
-    if (!lean) break;
-    auto perf = std::make_shared<Performance>();
-    perf->frames = render_performance_keys(sk, training_lean_keys(scale, mirrored));
-    perf->format = "routine";
-    perf->source = name;
-    SuiteCase s;
-    s.name = name;
-    s.group = "upper_body";
-    s.kind = CaseKind::kPerformance;
-    s.length_s = perf->frames.size() / kPoseRateHz;
-    s.performance = std::move(perf);
-    cases.push_back(std::move(s));
+  if (lean) {
+    const Skeleton sk = make_character();
+    cases.push_back(lean_case(sk, "training_lean", 1.0, false));
+    cases.push_back(lean_case(sk, "training_lean_mirrored", 1.15, true));
+    cases.push_back(lean_case(sk, "training_lean_x1.3", 1.3, false));
   }
   return cases;
 }
