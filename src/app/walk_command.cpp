@@ -16,7 +16,13 @@
 namespace kw::app {
 namespace {
 
-nlohmann::json half_json(const RolloutResult& r, double weight_n) {
+// where the peak joint torque was: the DoF (mujoco_model.h dof_name) and the time
+nlohmann::json peak_torque_at_json(const RolloutResult& r, const mjModel* m) {
+  if (r.peak_torque_dof < 0) return nullptr;
+  return {{"dof", dof_name(m, r.peak_torque_dof)}, {"time_s", r.peak_torque_time_s}};
+}
+
+nlohmann::json half_json(const RolloutResult& r, double weight_n, const mjModel* m) {
   const double steps = std::max<long>(1, r.physics_steps);
   return {{"fell", r.fell},
           {"fall_time_s", r.fell ? nlohmann::json(r.fall_time_s) : nlohmann::json(nullptr)},
@@ -27,6 +33,7 @@ nlohmann::json half_json(const RolloutResult& r, double weight_n) {
           {"E_track", r.track_error},
           {"torque_limit_hits", r.torque_limit_hits},
           {"peak_torque_nm", r.peak_torque},
+          {"peak_torque_at", peak_torque_at_json(r, m)},
           {"peak_floor_force_bw", r.peak_floor_force / weight_n},
           {"airborne_share", r.airborne_steps / steps},
           {"double_support_share", r.double_support_steps / steps},
@@ -47,7 +54,7 @@ WalkOutcome walk_for_seconds(const WalkSetup& w, double seconds, double weight_n
   RolloutOptions o = w.rollout;
   o.seconds = seconds;
   const RolloutResult r = run_rollout(w.skeleton, w.model.get(), w.reference, w.theta, o);
-  WalkOutcome out{half_json(r, weight_n), r.wall_s, r.seconds, r.physics_steps};
+  WalkOutcome out{half_json(r, weight_n, w.model.get()), r.wall_s, r.seconds, r.physics_steps};
   out.j["E_track"] = r.track_error;
   return out;
 }
@@ -74,7 +81,9 @@ WalkOutcome walk_objective(const WalkSetup& w, double weight_n) {
       {"torque_limit_hits", r.halves[0].torque_limit_hits + r.halves[1].torque_limit_hits},
       {"peak_floor_force_bw",
        std::max(r.halves[0].peak_floor_force, r.halves[1].peak_floor_force) / weight_n},
-      {"halves", {half_json(r.halves[0], weight_n), half_json(r.halves[1], weight_n)}}};
+      {"halves",
+       {half_json(r.halves[0], weight_n, w.model.get()),
+        half_json(r.halves[1], weight_n, w.model.get())}}};
   for (const RolloutResult& h : r.halves) {
     out.wall_s += h.wall_s;
     out.simulated_s += h.seconds;

@@ -67,8 +67,9 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
       "legs on the floor compliant: apparent inertia of hip, knee, ankle in kg m² and "
       "optionally the slow torque's time constant in s; ',swing' for the swing leg "
       "only (the trailing foot in double support), ',swing:TD' and the stance leg for "
-      "TD s after its touchdown, ',before:M' and the swing leg from M m above the floor "
-      "(HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M]; default off: every "
+      "TD s after its touchdown, ',before:M' and the swing leg from M m above the floor, "
+      "',stance-ankle:K' and the stance ankle on the floor with apparent inertia K "
+      "(HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle:K]; default off: every "
       "joint prescribed)");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller, each foot's "
@@ -139,12 +140,14 @@ ControllerBlock with_overrides(ControllerBlock b, const WalkArgs& a) {
 }
 
 // --trace: a CSV line per 30 Hz frame
-void add_trace(const std::string& path, RolloutOptions& rollout) {
+void add_trace(const std::string& path, const mjModel* model, RolloutOptions& rollout) {
   auto out = std::make_shared<std::ofstream>(path);
   if (!*out) throw InputError(path, 0, "cannot write the trace");
   *out << "time,root_x,root_y,root_z,pelvis_pitch,pelvis_roll,step,phase,ref_frame,timing_offset,"
-          "extended,contact_l,contact_r,dv_sag,dv_cor,dd_sag,dd_cor,swing_lift,sole_l,sole_r\n";
-  rollout.on_frame = [out](const Simulation& sim, const WalkingController& c) {
+          "extended,contact_l,contact_r,dv_sag,dv_cor,dd_sag,dd_cor,swing_lift,sole_l,sole_r,"
+          "peak_torque,peak_torque_joint\n";
+  rollout.on_frame = [out, model](const Simulation& sim, const WalkingController& c,
+                                  const WalkerFrame& f) {
     const Vec3 r = sim.root_position();
     const Quat q = sim.body_orientation(kPelvis);
     const Vec3 up = q * kUp;
@@ -155,7 +158,8 @@ void add_trace(const std::string& path, RolloutOptions& rollout) {
          << sim.foot_contact(Side::kLeft).touching << ',' << sim.foot_contact(Side::kRight).touching
          << ',' << s.velocity_error.x() << ',' << s.velocity_error.y() << ','
          << s.position_error.x() << ',' << s.position_error.y() << ',' << s.swing_lift << ','
-         << sim.sole_height(Side::kLeft) << ',' << sim.sole_height(Side::kRight) << '\n';
+         << sim.sole_height(Side::kLeft) << ',' << sim.sole_height(Side::kRight) << ','
+         << f.peak_torque << ',' << dof_name(model, f.peak_torque_dof) << '\n';
   };
 }
 
@@ -189,7 +193,7 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
     w.rollout.hybrid.ball_torque_limit = w.rollout.hybrid.hinge_torque_limit = a.torque_limit;
   apply_controller_block(block, w.rollout);
   if (!a.controller.empty()) w.rollout.controller.mends = parse_mends(a.controller);
-  if (!a.trace.empty()) add_trace(a.trace, w.rollout);
+  if (!a.trace.empty()) add_trace(a.trace, w.model.get(), w.rollout);
   return w;
 }
 

@@ -17,17 +17,20 @@ int dof_count(JointType joint) {
 }  // namespace
 
 LegComplianceSettings parse_leg_compliance(const std::string& text) {
-  // the numbers first, then keywords: "swing", "swing:TD", "before:M"
+  // the numbers first, then keywords: "swing", "swing:TD", "before:M", "stance-ankle:K"
   std::vector<std::string> fields;
   for (std::string_view f : split_fields(text, ',')) fields.emplace_back(f);
+  const auto keyword = [](const std::string& f) {
+    return f.rfind("swing", 0) == 0 || f.rfind("before", 0) == 0 || f.rfind("stance-ankle", 0) == 0;
+  };
   size_t n = 0;
-  while (n < fields.size() && fields[n].rfind("swing", 0) != 0 && fields[n].rfind("before", 0) != 0)
-    ++n;
+  while (n < fields.size() && !keyword(fields[n])) ++n;
   std::string numbers;
   for (size_t i = 0; i < n; ++i) numbers += (i ? "," : "") + fields[i];
   const std::vector<double> v =
       parse_number_list(numbers, n == 4 ? 4 : 3, "--compliance",
-                        "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M] in kg m² (and s, m)");
+                        "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle:K] in kg m² "
+                        "(and s, m)");
   LegComplianceSettings s;
   for (int i = 0; i < 3; ++i)
     if (!(v[i] >= 0.0 && v[i] <= 1e4))
@@ -46,7 +49,8 @@ LegComplianceSettings parse_leg_compliance(const std::string& text) {
     if (field.size() == name_length) return 0.0;
     if (field[name_length] != ':')
       throw InputError("--compliance", 0,
-                       "expected ',swing', ',swing:SECONDS' or ',before:METRES'");
+                       "expected ',swing', ',swing:SECONDS', ',before:METRES' or "
+                       "',stance-ankle:KG_M2'");
     const double x = parse_number_list(field.substr(name_length + 1), 1, "--compliance", what)[0];
     if (!(x >= 0.0 && x <= most))
       throw InputError("--compliance", 0, what + " must be in [0, " + range);
@@ -56,12 +60,22 @@ LegComplianceSettings parse_leg_compliance(const std::string& text) {
     if (fields[i].rfind("swing", 0) == 0) {
       s.swing_leg_only = true;
       s.touchdown_s = value(fields[i], 5, 1.0, "the stance leg's touchdown window", "1] s");
+    } else if (fields[i].rfind("stance-ankle", 0) == 0) {
+      const size_t name = std::string("stance-ankle").size();
+      if (fields[i].size() == name)
+        throw InputError("--compliance", 0,
+                         "',stance-ankle' needs an apparent inertia: ',stance-ankle:KG_M2'");
+      s.stance_ankle =
+          value(fields[i], name, 1e4, "the stance ankle's apparent inertia", "1e4] kg m²");
     } else {
       s.before_touchdown_m = value(fields[i], 6, 0.1, "the sole height before touchdown", "0.1] m");
       if (fields[i].size() == 6)
         throw InputError("--compliance", 0, "',before' needs a height: ',before:METRES'");
     }
   }
+  if (s.stance_ankle > 0.0 && !s.swing_leg_only)
+    throw InputError("--compliance", 0,
+                     "',stance-ankle' is for ',swing': without it the stance leg yields whole");
   return s;
 }
 
@@ -100,9 +114,13 @@ const JointCompliance& LegCompliance::before_step(const Simulation& sim, int swi
     const bool landing = sim.time() - touchdown_[index] < settings_.touchdown_s;
     const bool about_to_land = !touching && index == swing && settings_.before_touchdown_m > 0.0 &&
                                sim.sole_height(side) < settings_.before_touchdown_m;
-    if (!(touching || about_to_land) || (settings_.swing_leg_only && index != swing && !landing))
-      continue;
     const LegDofs& l = legs_[index];
+    const bool stance = settings_.swing_leg_only && index != swing && !landing;
+    if (touching && stance && settings_.stance_ankle > 0.0) {
+      compliance_.inertia.segment(l.ankle, l.ankle_count).setConstant(settings_.stance_ankle);
+      continue;
+    }
+    if (!(touching || about_to_land) || stance) continue;
     compliance_.inertia.segment(l.hip, l.hip_count).setConstant(settings_.hip);
     compliance_.inertia.segment(l.knee, l.knee_count).setConstant(settings_.knee);
     compliance_.inertia.segment(l.ankle, l.ankle_count).setConstant(settings_.ankle);

@@ -25,7 +25,11 @@ RolloutResult run_rollout(const Skeleton& sk, const mjModel* model,
     const WalkerFrame f = walker.step(theta);
     result.track_error += f.track_error;
     result.torque_limit_hits += f.torque_limit_hits;
-    result.peak_torque = std::max(result.peak_torque, f.peak_torque);
+    if (f.peak_torque > result.peak_torque) {
+      result.peak_torque = f.peak_torque;
+      result.peak_torque_dof = f.peak_torque_dof;
+      result.peak_torque_time_s = f.peak_torque_time_s;
+    }
     result.peak_floor_force = std::max(result.peak_floor_force, f.peak_floor_force);
     result.airborne_steps += f.airborne_steps;
     result.double_support_steps += f.double_support_steps;
@@ -37,7 +41,7 @@ RolloutResult run_rollout(const Skeleton& sk, const mjModel* model,
     result.physics_steps += std::lround(1.0 / (fps * model->opt.timestep));
     if (o.record_every_frames > 0 && k % o.record_every_frames == 0)
       result.qpos.emplace_back(sim.data()->qpos, sim.data()->qpos + model->nq);
-    if (o.on_frame) o.on_frame(sim, walker.controller());
+    if (o.on_frame) o.on_frame(sim, walker.controller(), f);
     if (f.fell) {
       result.fell = true;
       result.fall_time_s = sim.time();

@@ -13,6 +13,7 @@
 #include "rollout/leg_compliance.h"
 #include "rollout/push.h"
 #include "rollout/tracking_error.h"
+#include "rollout/walker_frame.h"
 #include "sim/fall_detector.h"
 #include "sim/hybrid_dynamics.h"
 #include "sim/joint_tracking.h"
@@ -28,7 +29,7 @@ struct RolloutOptions {
   LegComplianceSettings compliance;  // legs on the floor compliant (off by default)
   FallOptions fall = default_fall_options();
   TrackingErrorWeights weights;
-  PushSchedule push;                 // none by default
+  PushSchedule push;  // none by default
   // the target moves on within a 30 Hz frame with its feed-forward acceleration as well as its
   // rate, q(τ) = q · Exp(ω τ + ½ ω̇ τ²) with rate ω + ω̇ τ, and so reaches the next target at the
   // frame's end; with the rate alone (false, legacy) it falls ½ ω̇ dt² short and its rate lags
@@ -37,8 +38,9 @@ struct RolloutOptions {
   bool quadratic_target = false;
   int record_every_frames = 0;       // keep qpos every this many 30 Hz frames (0: none)
   bool measure_floor_force = false;  // the feet's floor force and flight in every physics step
-  // called after every 30 Hz frame with the simulation and the controller (logs, viewers)
-  std::function<void(const Simulation&, const WalkingController&)> on_frame;
+  // called after every 30 Hz frame with the simulation, the controller and what the frame did
+  // (logs, viewers)
+  std::function<void(const Simulation&, const WalkingController&, const WalkerFrame&)> on_frame;
 };
 
 struct RolloutResult {
@@ -52,7 +54,9 @@ struct RolloutResult {
   long physics_steps = 0;
   long torque_limit_hits = 0;  // joint-steps whose torque was clamped
   int max_newton_iterations = 0;
-  double peak_torque = 0.0;  // largest joint torque component applied, N m
+  double peak_torque = 0.0;         // largest joint torque component applied, N m
+  int peak_torque_dof = -1;         // the MuJoCo DoF that carried it (-1: no step taken)
+  double peak_torque_time_s = 0.0;  // and when, simulated time
   // with measure_floor_force: the largest normal floor force on the feet, N, and the physics
   // steps with neither foot on the floor
   double peak_floor_force = 0.0;

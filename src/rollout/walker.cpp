@@ -129,8 +129,13 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
                   : nullptr);
     if (compliant) compliance_.after_step(dynamics_.torques(), model_->opt.timestep);
     out.torque_limit_hits += step.torque_limit_hits;
-    const double peak = dynamics_.torques().cwiseAbs().maxCoeff();
-    out.peak_torque = std::max(out.peak_torque, peak);
+    Eigen::Index peak_dof = 0;
+    const double peak = dynamics_.torques().cwiseAbs().maxCoeff(&peak_dof);
+    if (peak > out.peak_torque) {
+      out.peak_torque = peak;
+      out.peak_torque_dof = static_cast<int>(peak_dof);
+      out.peak_torque_time_s = d->time;
+    }
     out.newton_iterations = std::max(out.newton_iterations, step.newton_iterations);
     if (options_.measure_floor_force) {
       const FootContact l = sim_.foot_contact(Side::kLeft), r = sim_.foot_contact(Side::kRight);

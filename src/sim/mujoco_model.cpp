@@ -153,6 +153,20 @@ BodyMap make_body_map(const Skeleton& sk, const mjModel* m) {
   return map;
 }
 
+std::string dof_name(const mjModel* m, int dof) {
+  if (dof < 0 || dof >= m->nv) return "";
+  const int joint = m->dof_jntid[dof];
+  const char* name = mj_id2name(m, mjOBJ_JOINT, joint);
+  std::string out = name ? std::string(name) : std::string("joint ") + std::to_string(joint);
+  const int type = m->jnt_type[joint];
+  if (type == mjJNT_BALL || type == mjJNT_FREE) {
+    out += '[';
+    out += std::to_string(dof - m->jnt_dofadr[joint]);
+    out += ']';
+  }
+  return out;
+}
+
 void pose_to_qpos(const Skeleton& sk, const BodyMap& map, const Pose& pose, double* qpos) {
   for (int b = 0; b < sk.size(); ++b) {
     double* q = qpos + map.qpos_adr[b];

@@ -39,6 +39,10 @@ ModelPtr load_model(const std::string& mjcf_xml, std::string* warning = nullptr)
 // A fresh mjData for `model`, in the model's reference configuration (qpos0).
 DataPtr make_data(const mjModel* model);
 
+// A DoF's name for logs: its joint's, with the component in brackets for a ball or free joint
+// ("foot_l_joint[1]"); "" for -1 or a DoF the model does not have.
+std::string dof_name(const mjModel* model, int dof);
+
 // Where each skeleton body lives in a model compiled from make_mjcf(skeleton, ...), indexed by
 // skeleton body. Build it once per model; the model may hold other bodies too (extra_bodies_xml).
 struct BodyMap {

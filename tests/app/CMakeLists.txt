@@ -178,6 +178,14 @@ add_test(NAME cli.compliance_before_touchdown_is_recorded
   COMMAND kinectwalker walk --compliance 0.5,0.5,0.5,swing,before:0.01 --seconds 1 --json)
 set_tests_properties(cli.compliance_before_touchdown_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
   "\"compliance_before_touchdown_m\":0\.01,\"compliance_swing_leg_only\":true")
+add_test(NAME cli.stance_ankle_compliance_is_recorded
+  COMMAND kinectwalker walk --compliance 0.5,0.5,0.5,swing,stance-ankle:0.5 --seconds 1 --json)
+set_tests_properties(cli.stance_ankle_compliance_is_recorded PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"compliance_stance_ankle\":0\\.5,\"compliance_swing_leg_only\":true")
+# where the walk's peak joint torque was: the DoF and the time
+add_test(NAME cli.walk_says_where_the_peak_torque_was COMMAND kinectwalker walk --seconds 1 --json)
+set_tests_properties(cli.walk_says_where_the_peak_torque_was PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"peak_torque_at\":{\"dof\":\"[a-z_]+_joint(\\[[0-2]\\])?\",\"time_s\":[0-9.]+}")
 add_test(NAME cli.compliance_before_without_height_is_an_error
   COMMAND kinectwalker walk --compliance 0.5,0.5,0.5,before --seconds 1)
 set_tests_properties(cli.compliance_before_without_height_is_an_error PROPERTIES

@@ -57,11 +57,32 @@ TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
   EXPECT_TRUE(v.swing_leg_only);
   EXPECT_EQ(v.before_touchdown_m, 0.01);
   EXPECT_EQ(parse_leg_compliance("1,1,1,before:0.02,swing:0.1").touchdown_s, 0.1);
-  for (const char* bad :
-       {"", "1,2", "1,2,x", "-1,2,3", "1,2,3,0", "1,2,3,20", "1,2,3,4,5",
-        "1,2,3,swing:", "1,2,3,swing:x", "1,2,3,swing:2", "1,2,3,swingy", "1,2,3,swing:-0.1",
-        "1,2,3,before", "1,2,3,before:", "1,2,3,before:0.5", "1,2,3,before:-0.01", "1,2,3,beforex",
-        "before:0.01,1,2,3", "1,2,3,swing,4"})
+  EXPECT_EQ(parse_leg_compliance("0.5,0.5,0.5,0.05,swing,stance-ankle:2").stance_ankle, 2.0);
+  EXPECT_EQ(v.stance_ankle, 0.0);
+  for (const char* bad : {"",
+                          "1,2",
+                          "1,2,x",
+                          "-1,2,3",
+                          "1,2,3,0",
+                          "1,2,3,20",
+                          "1,2,3,4,5",
+                          "1,2,3,swing:",
+                          "1,2,3,swing:x",
+                          "1,2,3,swing:2",
+                          "1,2,3,swingy",
+                          "1,2,3,swing:-0.1",
+                          "1,2,3,before",
+                          "1,2,3,before:",
+                          "1,2,3,before:0.5",
+                          "1,2,3,before:-0.01",
+                          "1,2,3,beforex",
+                          "before:0.01,1,2,3",
+                          "1,2,3,swing,4",
+                          "1,2,3,swing,stance-ankle",
+                          "1,2,3,swing,stance-ankle:",
+                          "1,2,3,swing,stance-ankle:-1",
+                          "1,2,3,swing,stance-ankle:2e4",
+                          "1,2,3,stance-ankle:1"})
     EXPECT_THROW(parse_leg_compliance(bad), InputError) << bad;
 }
 
@@ -152,6 +173,35 @@ TEST(LegCompliance, TheSwingLegYieldsJustBeforeItsTouchdown) {
   const Pose low = Pose::rest(world().sk, Vec3(0, 0, stand + 0.005));
   knee_inertias(off, sim, low, 0.0, 1);
   EXPECT_EQ(knee_inertias(off, sim, low, 0.0, 1), std::pair(0.0, 0.0));
+}
+
+// stance_ankle: the stance leg's ankle yields while its foot is on the floor, its hip and knee stay
+// prescribed; the swing leg yields whole as before
+TEST(LegCompliance, TheStanceAnkleYieldsOnTheFloor) {
+  Simulation sim(world().sk, world().model.get());
+  const double stand = standing_pelvis_height(world().sk);
+  LegComplianceSettings s;
+  s.hip = s.knee = s.ankle = 1.0;
+  s.swing_leg_only = true;
+  s.stance_ankle = 0.5;
+  LegCompliance c(sim, s);
+  const BodyMap& map = sim.body_map();
+  const auto at = [&](double lift) {
+    sim.reset(Pose::rest(world().sk, Vec3(0, 0, stand + lift)));
+    mj_forward(sim.model(), sim.data());
+    const JointCompliance j = c.before_step(sim, 1);  // the right leg swings
+    c.after_step(Eigen::VectorXd::Zero(sim.model()->nv), sim.timestep());
+    return j;
+  };
+  at(-0.001);  // the first step: no torque history, all prescribed
+  const JointCompliance down = at(-0.001);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(down.inertia[map.dof_adr[kFootL] + k], 0.5) << k;
+  EXPECT_EQ(down.inertia[map.dof_adr[kShinL]], 0.0);
+  EXPECT_EQ(down.inertia[map.dof_adr[kThighL]], 0.0);
+  EXPECT_EQ(down.inertia[map.dof_adr[kShinR]], 1.0);
+  EXPECT_EQ(down.inertia[map.dof_adr[kFootR]], 1.0);
+  // in the air the stance ankle is prescribed like the rest
+  EXPECT_EQ(at(0.2).inertia.sum(), 0.0);
 }
 
 TEST(LegCompliance, TheSlowTorqueLowPassesTheAppliedOne) {

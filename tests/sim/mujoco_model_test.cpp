@@ -118,6 +118,16 @@ TEST(MujocoModel, BodyMapUsesMuJoCosAddresses) {
   EXPECT_TRUE(qpos_differs_from_dof);
 }
 
+TEST(MujocoModel, DofNamesNameTheJointAndABallsComponent) {
+  World w;
+  const mjModel* m = w.m();
+  EXPECT_EQ(dof_name(m, w.map.dof_adr[kFootL] + 1), "foot_l_joint[1]");
+  EXPECT_EQ(dof_name(m, w.map.dof_adr[kShinR]), "shin_r_joint");
+  EXPECT_EQ(dof_name(m, 0).back(), ']');  // the free root's first component
+  EXPECT_EQ(dof_name(m, -1), "");
+  EXPECT_EQ(dof_name(m, m->nv), "");
+}
+
 TEST(MujocoModel, BodyMapRejectsAnotherSkeleton) {
   World w;
   Skeleton ball_knee = w.sk;
