@@ -68,8 +68,8 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
       "optionally the slow torque's time constant in s; ',swing' for the swing leg "
       "only (the trailing foot in double support), ',swing:TD' and the stance leg for "
       "TD s after its touchdown, ',before:M' and the swing leg from M m above the floor, "
-      "',stance-ankle:K' and the stance ankle on the floor with apparent inertia K "
-      "(HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle:K]; default off: every "
+      "',stance-ankle-pitch:K' and the stance ankle's pitch on the floor with apparent inertia K "
+      "(HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle-pitch:K]; default off: every "
       "joint prescribed)");
   cmd->add_option("--trace", a.trace,
                   "write a CSV line per 30 Hz frame (state of body and controller, each foot's "

@@ -45,10 +45,10 @@ std::optional<LegComplianceSettings> compliance(const nlohmann::json& c, const j
       number(c, where, "compliance_touchdown_s", 0.0, kMaxComplianceTouchdown).value_or(0.0);
   l.before_touchdown_m =
       number(c, where, "compliance_before_touchdown_m", 0.0, kMaxComplianceBefore).value_or(0.0);
-  l.stance_ankle =
-      number(c, where, "compliance_stance_ankle", 0.0, kMaxApparentInertia).value_or(0.0);
-  if (l.stance_ankle > 0.0 && !l.swing_leg_only)
-    jf::fail(where / "compliance_stance_ankle",
+  l.stance_ankle_pitch =
+      number(c, where, "compliance_stance_ankle_pitch", 0.0, kMaxApparentInertia).value_or(0.0);
+  if (l.stance_ankle_pitch > 0.0 && !l.swing_leg_only)
+    jf::fail(where / "compliance_stance_ankle_pitch",
              "needs compliance_swing_leg_only: without it the stance leg yields whole");
   return l;
 }
@@ -91,7 +91,7 @@ ControllerBlock controller_block_from_json(const nlohmann::json& c, const jf::Wh
         c, where,
         {"kt", "heading_gain", "feedforward_mended", "feedforward_mends", "compliance",
          "compliance_swing_leg_only", "compliance_touchdown_s", "compliance_before_touchdown_m",
-         "compliance_stance_ankle", "flat_stance_foot", "extension_holds_swing_hip",
+         "compliance_stance_ankle_pitch", "flat_stance_foot", "extension_holds_swing_hip",
          "stance_height_servo", "quadratic_target", "mean_step_velocity", "swing_lift_airborne"});
   return b;
 }
@@ -111,7 +111,8 @@ nlohmann::json to_json(const ControllerBlock& b) {
     if (l.swing_leg_only) j["compliance_swing_leg_only"] = true;
     if (l.swing_leg_only && l.touchdown_s > 0.0) j["compliance_touchdown_s"] = l.touchdown_s;
     if (l.before_touchdown_m > 0.0) j["compliance_before_touchdown_m"] = l.before_touchdown_m;
-    if (l.swing_leg_only && l.stance_ankle > 0.0) j["compliance_stance_ankle"] = l.stance_ankle;
+    if (l.swing_leg_only && l.stance_ankle_pitch > 0.0)
+      j["compliance_stance_ankle_pitch"] = l.stance_ankle_pitch;
   }
   if (b.flat_stance_foot.value_or(false)) j["flat_stance_foot"] = true;
   if (b.extension_holds_swing_hip.value_or(false)) j["extension_holds_swing_hip"] = true;

@@ -8,7 +8,7 @@
 //    "compliance": [hip, knee, ankle kg m² in [0, 1e4], T s in [0.001, 10]],
 //    "compliance_swing_leg_only": bool, "compliance_touchdown_s": s in [0, 1],
 //    "compliance_before_touchdown_m": m in [0, 0.1],
-//    "compliance_stance_ankle": kg m² in [0, 1e4] (with compliance_swing_leg_only),
+//    "compliance_stance_ankle_pitch": kg m² in [0, 1e4] (with compliance_swing_leg_only),
 //    "flat_stance_foot": bool, "extension_holds_swing_hip": bool,
 //    "stance_height_servo": fraction in [0, 1], "quadratic_target": bool,
 //    "mean_step_velocity": bool, "swing_lift_airborne": bool}

@@ -17,20 +17,21 @@ int dof_count(JointType joint) {
 }  // namespace
 
 LegComplianceSettings parse_leg_compliance(const std::string& text) {
-  // the numbers first, then keywords: "swing", "swing:TD", "before:M", "stance-ankle:K"
+  // the numbers first, then keywords: "swing", "swing:TD", "before:M", "stance-ankle-pitch:K"
   std::vector<std::string> fields;
   for (std::string_view f : split_fields(text, ',')) fields.emplace_back(f);
   const auto keyword = [](const std::string& f) {
-    return f.rfind("swing", 0) == 0 || f.rfind("before", 0) == 0 || f.rfind("stance-ankle", 0) == 0;
+    return f.rfind("swing", 0) == 0 || f.rfind("before", 0) == 0 ||
+           f.rfind("stance-ankle-pitch", 0) == 0;
   };
   size_t n = 0;
   while (n < fields.size() && !keyword(fields[n])) ++n;
   std::string numbers;
   for (size_t i = 0; i < n; ++i) numbers += (i ? "," : "") + fields[i];
-  const std::vector<double> v =
-      parse_number_list(numbers, n == 4 ? 4 : 3, "--compliance",
-                        "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle:K] in kg m² "
-                        "(and s, m)");
+  const std::vector<double> v = parse_number_list(
+      numbers, n == 4 ? 4 : 3, "--compliance",
+      "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle-pitch:K] in kg m² "
+      "(and s, m)");
   LegComplianceSettings s;
   for (int i = 0; i < 3; ++i)
     if (!(v[i] >= 0.0 && v[i] <= 1e4))
@@ -50,7 +51,7 @@ LegComplianceSettings parse_leg_compliance(const std::string& text) {
     if (field[name_length] != ':')
       throw InputError("--compliance", 0,
                        "expected ',swing', ',swing:SECONDS', ',before:METRES' or "
-                       "',stance-ankle:KG_M2'");
+                       "',stance-ankle-pitch:KG_M2'");
     const double x = parse_number_list(field.substr(name_length + 1), 1, "--compliance", what)[0];
     if (!(x >= 0.0 && x <= most))
       throw InputError("--compliance", 0, what + " must be in [0, " + range);
@@ -60,12 +61,13 @@ LegComplianceSettings parse_leg_compliance(const std::string& text) {
     if (fields[i].rfind("swing", 0) == 0) {
       s.swing_leg_only = true;
       s.touchdown_s = value(fields[i], 5, 1.0, "the stance leg's touchdown window", "1] s");
-    } else if (fields[i].rfind("stance-ankle", 0) == 0) {
-      const size_t name = std::string("stance-ankle").size();
+    } else if (fields[i].rfind("stance-ankle-pitch", 0) == 0) {
+      const size_t name = std::string("stance-ankle-pitch").size();
       if (fields[i].size() == name)
-        throw InputError("--compliance", 0,
-                         "',stance-ankle' needs an apparent inertia: ',stance-ankle:KG_M2'");
-      s.stance_ankle =
+        throw InputError(
+            "--compliance", 0,
+            "',stance-ankle-pitch' needs an apparent inertia: ',stance-ankle-pitch:KG_M2'");
+      s.stance_ankle_pitch =
           value(fields[i], name, 1e4, "the stance ankle's apparent inertia", "1e4] kg m²");
     } else {
       s.before_touchdown_m = value(fields[i], 6, 0.1, "the sole height before touchdown", "0.1] m");
@@ -73,9 +75,10 @@ LegComplianceSettings parse_leg_compliance(const std::string& text) {
         throw InputError("--compliance", 0, "',before' needs a height: ',before:METRES'");
     }
   }
-  if (s.stance_ankle > 0.0 && !s.swing_leg_only)
-    throw InputError("--compliance", 0,
-                     "',stance-ankle' is for ',swing': without it the stance leg yields whole");
+  if (s.stance_ankle_pitch > 0.0 && !s.swing_leg_only)
+    throw InputError(
+        "--compliance", 0,
+        "',stance-ankle-pitch' is for ',swing': without it the stance leg yields whole");
   return s;
 }
 
@@ -116,8 +119,10 @@ const JointCompliance& LegCompliance::before_step(const Simulation& sim, int swi
                                sim.sole_height(side) < settings_.before_touchdown_m;
     const LegDofs& l = legs_[index];
     const bool stance = settings_.swing_leg_only && index != swing && !landing;
-    if (touching && stance && settings_.stance_ankle > 0.0) {
-      compliance_.inertia.segment(l.ankle, l.ankle_count).setConstant(settings_.stance_ankle);
+    if (touching && stance && settings_.stance_ankle_pitch > 0.0) {
+      // the pitch: a ball joint's second DoF, about the foot's lateral axis (y in the rest
+      // pose's frames, conventions.h); its roll stays prescribed for rule 6's coronal part
+      compliance_.inertia[l.ankle + (l.ankle_count == 3 ? 1 : 0)] = settings_.stance_ankle_pitch;
       continue;
     }
     if (!(touching || about_to_land) || stance) continue;

@@ -31,17 +31,18 @@ struct LegComplianceSettings {
   // prescribed: the floor then stops the whole body at the heel (~1.2 kN, hip ~0.9 kN m within
   // one step, docs/walking.md "The first contact step")
   double before_touchdown_m = 0.0;
-  // with swing_leg_only: the stance leg's ankle too, with this apparent inertia, kg m², while its
-  // foot touches the floor (0: prescribed). A prescribed ankle cannot let the floor turn the foot:
-  // an ankle target a few degrees off the floor's plane (rule 6 tilting the stance foot with the
-  // velocity error) turns the whole body about the foot instead, rolling it onto the heel late in
-  // stance; the body drops and lands on both feet at ~3.5 body weights, ~590 N m on that ankle
+  // with swing_leg_only: the stance ankle's pitch too, with this apparent inertia, kg m², while
+  // its foot touches the floor (0: prescribed). A prescribed ankle cannot let the floor turn the
+  // foot: an ankle target a few degrees off the floor's plane (rule 6 tilting the stance foot
+  // with the velocity error) turns the whole body about the foot instead, rolling it onto the
+  // heel late in stance; the body drops and lands on both feet at ~3.5 body weights, ~590 N m on
+  // that ankle's pitch. The roll stays prescribed: rule 6's coronal part is the lateral balance
   // (docs/walking.md, "A yielding stance ankle")
-  double stance_ankle = 0.0;
+  double stance_ankle_pitch = 0.0;
   bool enabled() const { return hip > 0.0 || knee > 0.0 || ankle > 0.0; }
 };
 
-// "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle:K]" (the command line's
+// "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle-pitch:K]" (the command line's
 // --compliance); throws InputError on anything but finite inertias in [0, 1e4] kg m²,
 // 1 ms <= T <= 10 s, 0 <= TD <= 1 s, 0 <= M <= 0.1 m and K in [0, 1e4] kg m² with ',swing'
 LegComplianceSettings parse_leg_compliance(const std::string& text);
@@ -52,8 +53,8 @@ class LegCompliance {
 
   // This physics step's compliance: the legs whose feet touch the floor now, or swing within
   // before_touchdown_m of it (with swing_leg_only: the swing leg's, `swing` 0 left, 1 right, -1
-  // none, the stance leg's within touchdown_s of its touchdown, and the stance ankle with
-  // stance_ankle).
+  // none, the stance leg's within touchdown_s of its touchdown, and the stance ankle's pitch with
+  // stance_ankle_pitch).
   const JointCompliance& before_step(const Simulation& sim, int swing);
   // τ̄ follows the torques the step applied (every internal DoF, prescribed or not, so a joint
   // turning compliant starts from its own torque)

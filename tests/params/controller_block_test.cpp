@@ -40,7 +40,7 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
                   {"compliance_swing_leg_only", true},
                   {"compliance_touchdown_s", 0.05},
                   {"compliance_before_touchdown_m", 0.01},
-                  {"compliance_stance_ankle", 0.5},
+                  {"compliance_stance_ankle_pitch", 0.5},
                   {"flat_stance_foot", true},
                   {"extension_holds_swing_hip", true},
                   {"stance_height_servo", 0.5},
@@ -57,7 +57,7 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
   EXPECT_EQ(rollout.compliance.knee, 0.5);
   EXPECT_EQ(rollout.compliance.touchdown_s, 0.05);
   EXPECT_EQ(rollout.compliance.before_touchdown_m, 0.01);
-  EXPECT_EQ(rollout.compliance.stance_ankle, 0.5);
+  EXPECT_EQ(rollout.compliance.stance_ankle_pitch, 0.5);
   EXPECT_TRUE(rollout.controller.flat_stance_foot);
   EXPECT_TRUE(rollout.controller.extension_holds_swing_hip);
   EXPECT_EQ(rollout.controller.stance_height_servo, 0.5);
@@ -106,8 +106,8 @@ TEST(ControllerBlock, RefusesBadSettingsNamingTheField) {
               HasSubstr("controller.compliance[1]: -2 is outside"));
   EXPECT_THAT(error_of({{"compliance", {1, 1, 1, 0.05}}, {"compliance_before_touchdown_m", 0.5}}),
               HasSubstr("compliance_before_touchdown_m: 0.5 is outside"));
-  EXPECT_THAT(error_of({{"compliance", {1, 1, 1, 0.05}}, {"compliance_stance_ankle", 0.5}}),
-              HasSubstr("compliance_stance_ankle: needs compliance_swing_leg_only"));
+  EXPECT_THAT(error_of({{"compliance", {1, 1, 1, 0.05}}, {"compliance_stance_ankle_pitch", 0.5}}),
+              HasSubstr("compliance_stance_ankle_pitch: needs compliance_swing_leg_only"));
   EXPECT_THAT(error_of({{"stance_height_servo", 2}}),
               HasSubstr("stance_height_servo: 2 is outside"));
   EXPECT_THAT(error_of({{"Kt", 400}}), HasSubstr("controller: unknown field 'Kt'"));

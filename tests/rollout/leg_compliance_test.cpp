@@ -57,8 +57,9 @@ TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
   EXPECT_TRUE(v.swing_leg_only);
   EXPECT_EQ(v.before_touchdown_m, 0.01);
   EXPECT_EQ(parse_leg_compliance("1,1,1,before:0.02,swing:0.1").touchdown_s, 0.1);
-  EXPECT_EQ(parse_leg_compliance("0.5,0.5,0.5,0.05,swing,stance-ankle:2").stance_ankle, 2.0);
-  EXPECT_EQ(v.stance_ankle, 0.0);
+  EXPECT_EQ(parse_leg_compliance("0.5,0.5,0.5,0.05,swing,stance-ankle-pitch:2").stance_ankle_pitch,
+            2.0);
+  EXPECT_EQ(v.stance_ankle_pitch, 0.0);
   for (const char* bad : {"",
                           "1,2",
                           "1,2,x",
@@ -78,11 +79,11 @@ TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
                           "1,2,3,beforex",
                           "before:0.01,1,2,3",
                           "1,2,3,swing,4",
-                          "1,2,3,swing,stance-ankle",
-                          "1,2,3,swing,stance-ankle:",
-                          "1,2,3,swing,stance-ankle:-1",
-                          "1,2,3,swing,stance-ankle:2e4",
-                          "1,2,3,stance-ankle:1"})
+                          "1,2,3,swing,stance-ankle-pitch",
+                          "1,2,3,swing,stance-ankle-pitch:",
+                          "1,2,3,swing,stance-ankle-pitch:-1",
+                          "1,2,3,swing,stance-ankle-pitch:2e4",
+                          "1,2,3,stance-ankle-pitch:1"})
     EXPECT_THROW(parse_leg_compliance(bad), InputError) << bad;
 }
 
@@ -175,15 +176,15 @@ TEST(LegCompliance, TheSwingLegYieldsJustBeforeItsTouchdown) {
   EXPECT_EQ(knee_inertias(off, sim, low, 0.0, 1), std::pair(0.0, 0.0));
 }
 
-// stance_ankle: the stance leg's ankle yields while its foot is on the floor, its hip and knee stay
-// prescribed; the swing leg yields whole as before
-TEST(LegCompliance, TheStanceAnkleYieldsOnTheFloor) {
+// stance_ankle_pitch: the stance ankle's pitch yields while its foot is on the floor, its roll and
+// yaw, hip and knee stay prescribed; the swing leg yields whole as before
+TEST(LegCompliance, TheStanceAnklesPitchYieldsOnTheFloor) {
   Simulation sim(world().sk, world().model.get());
   const double stand = standing_pelvis_height(world().sk);
   LegComplianceSettings s;
   s.hip = s.knee = s.ankle = 1.0;
   s.swing_leg_only = true;
-  s.stance_ankle = 0.5;
+  s.stance_ankle_pitch = 0.5;
   LegCompliance c(sim, s);
   const BodyMap& map = sim.body_map();
   const auto at = [&](double lift) {
@@ -195,7 +196,9 @@ TEST(LegCompliance, TheStanceAnkleYieldsOnTheFloor) {
   };
   at(-0.001);  // the first step: no torque history, all prescribed
   const JointCompliance down = at(-0.001);
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(down.inertia[map.dof_adr[kFootL] + k], 0.5) << k;
+  EXPECT_EQ(down.inertia[map.dof_adr[kFootL] + 1], 0.5);  // about the foot's lateral axis
+  EXPECT_EQ(down.inertia[map.dof_adr[kFootL]], 0.0);
+  EXPECT_EQ(down.inertia[map.dof_adr[kFootL] + 2], 0.0);
   EXPECT_EQ(down.inertia[map.dof_adr[kShinL]], 0.0);
   EXPECT_EQ(down.inertia[map.dof_adr[kThighL]], 0.0);
   EXPECT_EQ(down.inertia[map.dof_adr[kShinR]], 1.0);
