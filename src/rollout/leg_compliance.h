@@ -39,7 +39,9 @@ struct LegComplianceSettings {
   // that ankle's pitch. The roll stays prescribed: rule 6's coronal part is the lateral balance
   // (docs/walking.md, "A yielding stance ankle")
   double stance_ankle_pitch = 0.0;
-  bool enabled() const { return hip > 0.0 || knee > 0.0 || ankle > 0.0; }
+  bool enabled() const {
+    return hip > 0.0 || knee > 0.0 || ankle > 0.0 || stance_ankle_pitch > 0.0;
+  }
 };
 
 // "HIP,KNEE,ANKLE[,T][,swing[:TD]][,before:M][,stance-ankle-pitch:K]" (the command line's

@@ -60,6 +60,8 @@ TEST(LegCompliance, ParsesTheCommandLineAndRefusesNonsense) {
   EXPECT_EQ(parse_leg_compliance("0.5,0.5,0.5,0.05,swing,stance-ankle-pitch:2").stance_ankle_pitch,
             2.0);
   EXPECT_EQ(v.stance_ankle_pitch, 0.0);
+  // the stance ankle's pitch alone is a compliance too, not a silent no-op
+  EXPECT_TRUE(parse_leg_compliance("0,0,0,swing,stance-ankle-pitch:2").enabled());
   for (const char* bad : {"",
                           "1,2",
                           "1,2,x",
