@@ -22,23 +22,25 @@ struct RobustnessArgs {
 };
 
 void print_table(const SuiteSummary& s) {
-  std::printf("%-28s %-10s %8s %8s %-5s %8s %8s %6s  %s\n", "case", "group", "length_s", "walked_s",
-              "fell", "peak_Nm", "p99_Nm", "hits", "fall / skip reason");
+  std::printf("%-28s %-10s %8s %8s %-7s %5s %8s %8s %6s  %s\n", "case", "group", "length_s",
+              "walked_s", "fell", "pace", "peak_Nm", "p99_Nm", "hits", "fall / skip reason");
   for (const CaseResult& r : s.results)
-    std::printf("%-28s %-10s %8.2f %8.2f %-5s %8.0f %8.0f %6ld  %s\n", r.name.c_str(),
+    std::printf("%-28s %-10s %8.2f %8.2f %-7s %5.2f %8.0f %8.0f %6ld  %s\n", r.name.c_str(),
                 r.group.c_str(), r.length_s, r.walked_s,
-                r.skipped ? "skip"
-                : r.fell  ? "FELL"
-                          : "no",
-                r.peak_torque_nm, r.p99_torque_nm, r.torque_limit_hits,
+                r.skipped   ? "skip"
+                : r.fell    ? "FELL"
+                : r.stalled ? "STALLED"
+                            : "no",
+                r.pace, r.peak_torque_nm, r.p99_torque_nm, r.torque_limit_hits,
                 r.skipped ? r.skip_reason.c_str() : r.fall_reason.c_str());
   std::printf(
-      "\n%d cases: %d walked, %d fell, %d skipped; max push (N) forward %.0f, back %.0f, "
-      "left %.0f, right %.0f; torque peak %.0f N m, p99 %.0f N m (walked cases: %.0f, %.0f), "
-      "%ld limit hits; %.1f s on %d threads\n",
-      s.cases, s.walked, s.fell, s.skipped, s.max_push_n.at("forward"), s.max_push_n.at("back"),
-      s.max_push_n.at("left"), s.max_push_n.at("right"), s.peak_torque_nm, s.p99_torque_nm,
-      s.walked_peak_torque_nm, s.walked_p99_torque_nm, s.torque_limit_hits, s.seconds, s.threads);
+      "\n%d cases: %d walked, %d fell, %d stalled, %d skipped; max push (N) forward %.0f, back "
+      "%.0f, left %.0f, right %.0f; torque peak %.0f N m, p99 %.0f N m (walked cases: %.0f, "
+      "%.0f), %ld limit hits; %.1f s on %d threads\n",
+      s.cases, s.walked, s.fell, s.stalled, s.skipped, s.max_push_n.at("forward"),
+      s.max_push_n.at("back"), s.max_push_n.at("left"), s.max_push_n.at("right"), s.peak_torque_nm,
+      s.p99_torque_nm, s.walked_peak_torque_nm, s.walked_p99_torque_nm, s.torque_limit_hits,
+      s.seconds, s.threads);
 }
 
 void run_robustness(const RobustnessArgs& a) {

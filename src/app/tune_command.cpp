@@ -176,7 +176,7 @@ void add_tune_command(CLI::App& app) {
   cmd->add_flag("--training-suite", args->training_suite,
                 "also score θ on the training suite (a 40 s walk, offsets ±2 cm, 150 N pushes, "
                 "frictions 0.7 and 1.2; not the standard suite's cases): 1000 per fall and the "
-                "share left");
+                "share left, 1000 per case walked at under half the reference's pace");
   cmd->add_option("--training-pushes", args->training_pushes.forces_n,
                   "the training suite's push forces, N (default 150; e.g. 150,250)")
       ->delimiter(',')

@@ -36,6 +36,23 @@ ModelPtr case_model(const SuiteWorld& w, const SuiteCase& c) {
   return load_model(make_mjcf(w.skeleton, o));
 }
 
+// the pelvis's travel along its own heading, frame by frame (sway cancels; marching on the spot
+// adds nothing), and how far that heading turned from the one it started on
+struct Progress {
+  explicit Progress(const Walker& w)
+      : last(w.simulation().root_position()), start_yaw(w.heading_yaw()) {}
+  void record(const Walker& w) {
+    const Vec3 now = w.simulation().root_position();
+    if (!std::isfinite(now.x())) return;
+    const double yaw = w.heading_yaw();
+    distance_m += horizontal(now - last).dot(Vec3(std::cos(yaw), std::sin(yaw), 0.0));
+    turn_rad = std::remainder(yaw - start_yaw, 2.0 * kPi);
+    last = now;
+  }
+  Vec3 last;
+  double start_yaw, distance_m = 0.0, turn_rad = 0.0;
+};
+
 // whether the step phase has just reached `phase`: for 0, a new step began this frame; otherwise
 // the phase passed it within the step
 bool phase_reached(double phase, bool new_step, double previous, double now) {
@@ -70,8 +87,10 @@ void run_walk(const SuiteWorld& w, const SuiteCase& c, const mjModel* model,
   long frames = std::lround((push ? c.push.settle_s + c.push.max_wait_s : c.length_s) * fps);
   StepType step_before = StepType::kStop;
   double phase_before = 0.0;
+  Progress progress(walker);
   for (long k = 0; k < frames; ++k) {
     const WalkerFrame f = walker.step(theta);
+    progress.record(walker);
     r.torque_limit_hits += f.torque_limit_hits;
     if (f.fell) {
       r.fell = true;
@@ -97,6 +116,8 @@ void run_walk(const SuiteWorld& w, const SuiteCase& c, const mjModel* model,
     phase_before = s.phase;
   }
   r.walked_s = walker.simulation().time();
+  r.distance_m = progress.distance_m;
+  r.heading_change_rad = progress.turn_rad;
   if (push && r.push_start_s < 0.0 && !r.fell) {
     // the push never came: the case cannot say the walk survives it
     r.fell = true;
@@ -125,10 +146,12 @@ void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* mod
     flight.record(sim);
   });
   r.length_s = file.duration_s();
+  Progress progress(session.walker());
   for (;;) {
     const PersonFrame* input = file.next();
     if (file.ended()) break;  // as play's loop: the last frame ends it
     session.tick(input);
+    progress.record(session.walker());
     r.torque_limit_hits += session.last_frame().torque_limit_hits;
     if (session.stats().falls > 0) {
       // play would reset the biped and go on; the suite counts the first fall
@@ -138,6 +161,13 @@ void run_performance(const SuiteWorld& w, const SuiteCase& c, const mjModel* mod
     }
   }
   r.walked_s = session.stats().frames / w.reference->fps();
+  r.distance_m = progress.distance_m;
+  r.heading_change_rad = progress.turn_rad;
+}
+
+// the reference's mean walking speed over its cycle, m/s
+double reference_speed(const ReferenceMotion& ref) {
+  return ref.cycle_displacement().norm() * ref.fps() / std::max(1, ref.cycle_length());
 }
 
 }  // namespace
@@ -161,6 +191,7 @@ CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c, const Theta* 
   const mjModel* model = own ? own.get() : w.model.get();
   StepTorques torques;
   StepFlight flight;
+  std::shared_ptr<const ReferenceMotion> reference = w.reference;
   if (c.kind == CaseKind::kPerformance) {
     run_performance(w, c, model, candidate, r, torques, flight);
   } else {
@@ -168,8 +199,12 @@ CaseResult run_suite_case(const SuiteWorld& w, const SuiteCase& c, const Theta* 
     const Theta theta = candidate           ? *candidate
                         : w.table && offset ? blend_theta(*w.table, p)
                                             : w.theta;
-    run_walk(w, c, model, case_reference(w, c, p), theta, r, torques, flight);
+    reference = case_reference(w, c, p);
+    run_walk(w, c, model, reference, theta, r, torques, flight);
   }
+  const double expected = reference_speed(*reference) * r.walked_s;
+  r.pace = expected > 0.0 ? r.distance_m / expected : 0.0;
+  r.stalled = !r.fell && expected > 0.0 && r.pace < kMinPace;
   r.peak_torque_nm = torques.peak();
   r.p99_torque_nm = torques.p99();
   r.step_torques = torques.step_maxima();

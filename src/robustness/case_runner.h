@@ -48,9 +48,20 @@ struct CaseResult {
   long torque_limit_hits = 0;   // joint-steps clamped at the torque limit
   double push_start_s = -1.0;   // push cases: simulated time the push began (-1: never)
   double airborne_share = 0.0;  // share of the steps with neither foot on the floor
+  // progress: the pelvis's travel along its own heading, summed per frame (sway cancels,
+  // marching on the spot adds nothing), and that over the reference's mean speed times walked_s;
+  // the heading at the end less the one at the start, rad in (−π, π] (a walk that turned round)
+  double distance_m = 0.0;
+  double heading_change_rad = 0.0;
+  double pace = 0.0;
+  bool stalled = false;  // did not fall, but made less than kMinPace of the reference's progress
   // each 900 Hz step's largest |τ| (the suite pools them); not printed
   std::vector<double> step_torques;
 };
+
+// A case that does not fall but covers less than this share of the distance its reference
+// walks in the same time has not walked: it stood, shuffled or marched on the spot
+inline constexpr double kMinPace = 0.5;
 
 // Runs `c` in `world` (with `theta`, if given, in place of the world's θ and table: a tuner's
 // candidate). Thread-safe for distinct cases; deterministic. A missing or unreadable file of the

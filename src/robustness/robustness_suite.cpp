@@ -32,6 +32,8 @@ SuiteSummary summarize(std::vector<CaseResult> results, const std::vector<SuiteC
       ++s.skipped;
     } else if (r.fell) {
       ++s.fell;
+    } else if (r.stalled) {
+      ++s.stalled;
     } else {
       ++s.walked;
       s.walked_peak_torque_nm = std::max(s.walked_peak_torque_nm, r.peak_torque_nm);
@@ -50,7 +52,8 @@ SuiteSummary summarize(std::vector<CaseResult> results, const std::vector<SuiteC
   for (size_t i = 0; i < cases.size(); ++i) {
     if (cases[i].kind != CaseKind::kPush) continue;
     const CasePush& p = cases[i].push;
-    const bool ok = !results[i].fell && !results[i].skipped && results[i].push_start_s >= 0.0;
+    const bool ok = !results[i].fell && !results[i].stalled && !results[i].skipped &&
+                    results[i].push_start_s >= 0.0;
     auto [it, fresh] = survived[p.direction].emplace(p.force_n, ok);
     if (!fresh) it->second = it->second && ok;
   }
@@ -77,7 +80,11 @@ nlohmann::json suite_json(const SuiteSummary& s) {
                         {"peak_torque_nm", r.peak_torque_nm},
                         {"p99_torque_nm", r.p99_torque_nm},
                         {"torque_limit_hits", r.torque_limit_hits},
-                        {"airborne_share", r.airborne_share}};
+                        {"airborne_share", r.airborne_share},
+                        {"distance_m", r.distance_m},
+                        {"pace", r.pace},
+                        {"heading_change_rad", r.heading_change_rad},
+                        {"stalled", r.stalled}};
     if (r.skipped) c["skip_reason"] = r.skip_reason;
     if (r.group == "push")
       c["push_start_s"] = r.push_start_s >= 0.0 ? nlohmann::json(r.push_start_s) : nullptr;
@@ -89,6 +96,7 @@ nlohmann::json suite_json(const SuiteSummary& s) {
   return {{"cases", s.cases},
           {"walked", s.walked},
           {"fell", s.fell},
+          {"stalled", s.stalled},
           {"skipped", s.skipped},
           {"max_push_N", push},
           {"peak_torque_nm", s.peak_torque_nm},

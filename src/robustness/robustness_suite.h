@@ -16,11 +16,12 @@ namespace kw {
 
 struct SuiteSummary {
   int cases = 0;    // listed
-  int walked = 0;   // ran their whole length without a fall
+  int walked = 0;   // ran their whole length without a fall, at kMinPace or more
   int fell = 0;     // fell (a push case whose push never came counts here too)
+  int stalled = 0;  // did not fall but fell short of kMinPace (case_runner.h)
   int skipped = 0;  // not run (their file absent)
   // per push direction: the largest force such that it and every smaller force of the suite
-  // were survived at every phase; 0 when the smallest already fails
+  // were survived (walked on, at pace) at every phase; 0 when the smallest already fails
   std::map<std::string, double> max_push_n;
   // over every 900 Hz step of every case run: the largest |τ| and the 99th percentile of each
   // step's largest |τ| (step_torques.h), N m
@@ -43,12 +44,12 @@ SuiteSummary run_suite(const SuiteWorld& world, const std::vector<SuiteCase>& ca
 // the push cases' names and forces, the pooled torque figures.
 SuiteSummary summarize(std::vector<CaseResult> results, const std::vector<SuiteCase>& cases);
 
-// {"cases", "walked", "fell", "skipped", "max_push_N": {forward, back, left, right},
+// {"cases", "walked", "fell", "stalled", "skipped", "max_push_N": {forward, back, left, right},
 //  "peak_torque_nm", "p99_torque_nm", "walked_peak_torque_nm", "walked_p99_torque_nm",
 //  "torque_limit_hits", "seconds", "threads",
 //  "case_results": [{name, group, length_s, walked_s, fell, fall_reason, skipped, skip_reason,
-//  peak_torque_nm, p99_torque_nm, torque_limit_hits, airborne_share, push_start_s (push
-//  cases)}]}
+//  peak_torque_nm, p99_torque_nm, torque_limit_hits, airborne_share, distance_m, pace, stalled,
+//  push_start_s (push cases)}]}
 nlohmann::json suite_json(const SuiteSummary& summary);
 
 }  // namespace kw

@@ -105,6 +105,7 @@ double training_suite_score(const SuiteWorld& world, const std::vector<SuiteCase
   for (const SuiteCase& c : cases) {
     const CaseResult r = run_suite_case(world, c, &theta);
     if (r.fell) score += 1000.0 * (1.0 + (1.0 - r.walked_s / std::max(r.length_s, 1e-9)));
+    if (r.stalled) score += 1000.0;  // standing or marching on the spot is not walking
     if (base_peak_torque_nm > 0.0 && c.group == "base")
       score += kPeakTorqueScore * std::max(0.0, r.peak_torque_nm - base_peak_torque_nm);
     if (!r.fell) score += flight_score * 100.0 * r.airborne_share;

@@ -37,8 +37,9 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {},
 // swapped if `mirrored`.
 std::vector<PerformanceKey> training_lean_keys(double scale = 1.0, bool mirrored = false);
 
-// Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 0 for a case walked
-// to its end: below 1000 only if every case walks; each case walked with `theta`. With
+// Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 1000 for a case
+// that stalled (case_runner.h, kMinPace), 0 for a case walked to its end: below 1000 only if
+// every case walks; each case walked with `theta`. With
 // `base_peak_torque_nm` > 0 the plain walk also scores kPeakTorqueScore per N·m its peak joint
 // torque exceeds that (issue 17's 400 N·m): once every case walks, the search is still pulled
 // toward the torques a person's joints give.

@@ -1,5 +1,7 @@
 #include "robustness/robustness_suite.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "character/character.h"
@@ -85,6 +87,47 @@ TEST(RobustnessSuite, CountsFallsWalksAndSkips) {
   EXPECT_EQ(s.max_push_n.at("forward"), 0.0);
   EXPECT_TRUE(s.results[5].skipped);
   EXPECT_NE(s.results[5].skip_reason.find("/nonexistent/walk.bvh"), std::string::npos);
+  EXPECT_EQ(s.stalled, 0);
+}
+
+// A walk that does not fall goes about as far as its reference in the same time, along its own
+// heading; it has not turned round
+TEST(RobustnessSuite, AWalkKeepsItsReferencesPace) {
+  const SuiteSummary& s = tiny_result();
+  for (int i : {0, 1, 3, 4}) {
+    const CaseResult& r = s.results[i];
+    EXPECT_FALSE(r.stalled) << r.name;
+    EXPECT_NEAR(r.pace, 1.0, 0.25) << r.name;
+    EXPECT_GT(r.distance_m, kMinPace * 1.2 * r.walked_s) << r.name;  // the base walk: ~1.2 m/s
+    EXPECT_LT(std::abs(r.heading_change_rad), 0.5) << r.name;
+  }
+}
+
+// A case that stood or marched on the spot (under kMinPace) has not walked: it counts apart, and
+// a push it "survived" that way is not survived
+TEST(RobustnessSuite, AStalledCaseHasNotWalked) {
+  std::vector<SuiteCase> cases = {walk_case("walk", 10.0), walk_case("march", 10.0)};
+  std::vector<CaseResult> results(2);
+  results[0].pace = 0.97;
+  results[1].pace = 0.2;
+  results[1].stalled = true;
+  for (double phase : {0.0, 0.5}) {
+    cases.push_back(push_case("left", Vec3(0, 1, 0), 50.0, phase));
+    CaseResult r;
+    r.group = "push";
+    r.push_start_s = 3.0;
+    r.stalled = phase > 0.0;
+    results.push_back(r);
+  }
+  const SuiteSummary s = summarize(results, cases);
+  EXPECT_EQ(s.walked, 2);
+  EXPECT_EQ(s.stalled, 2);
+  EXPECT_EQ(s.fell, 0);
+  EXPECT_EQ(s.max_push_n.at("left"), 0.0);
+  const nlohmann::json j = suite_json(s);
+  EXPECT_EQ(j["stalled"], 2);
+  EXPECT_EQ(j["case_results"][1]["stalled"], true);
+  EXPECT_EQ(j["case_results"][1]["pace"], 0.2);
 }
 
 // Torque figures: the peak is the largest per-step maximum, the p99 at most that, both positive
@@ -116,15 +159,16 @@ TEST(RobustnessSuite, Deterministic) {
 // The JSON summary has the fields docs/walking.md lists.
 TEST(RobustnessSuite, JsonHasTheFields) {
   const nlohmann::json j = suite_json(tiny_result());
-  for (const char* f : {"cases", "walked", "fell", "skipped", "max_push_N", "peak_torque_nm",
-                        "p99_torque_nm", "walked_peak_torque_nm", "walked_p99_torque_nm",
-                        "torque_limit_hits", "seconds", "case_results"})
+  for (const char* f : {"cases", "walked", "fell", "stalled", "skipped", "max_push_N",
+                        "peak_torque_nm", "p99_torque_nm", "walked_peak_torque_nm",
+                        "walked_p99_torque_nm", "torque_limit_hits", "seconds", "case_results"})
     EXPECT_TRUE(j.contains(f)) << f;
   for (const char* d : {"forward", "back", "left", "right"})
     EXPECT_TRUE(j["max_push_N"].contains(d)) << d;
   ASSERT_EQ(j["case_results"].size(), 6u);
   for (const char* f : {"name", "group", "length_s", "walked_s", "fell", "fall_reason",
-                        "peak_torque_nm", "p99_torque_nm", "torque_limit_hits"})
+                        "peak_torque_nm", "p99_torque_nm", "torque_limit_hits", "distance_m",
+                        "pace", "heading_change_rad", "stalled"})
     EXPECT_TRUE(j["case_results"][0].contains(f)) << f;
   EXPECT_TRUE(j["case_results"][2].contains("push_start_s"));
   EXPECT_EQ(j["case_results"][5]["skipped"], true);

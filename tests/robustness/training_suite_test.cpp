@@ -123,6 +123,8 @@ TEST(TrainingSuite, APerformanceCaseWalksWithTheCandidate) {
   const CaseResult walked = run_suite_case(w, c, &shipped.theta);
   EXPECT_FALSE(walked.fell) << walked.fall_reason;
   EXPECT_NEAR(walked.walked_s, 4.5, 0.1);
+  EXPECT_FALSE(walked.stalled);  // the live loop walks on at the reference's pace
+  EXPECT_GT(walked.pace, 0.75);
   // every gain zero falls: the two runs differ by their candidate alone
   EXPECT_TRUE(run_suite_case(w, c, &zero).fell);
 }
