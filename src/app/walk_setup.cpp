@@ -59,6 +59,9 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                 "not the frame's");
   cmd->add_flag("--swing-lift-airborne", a.swing_lift_airborne,
                 "rule 4 raises the swing ankle only once the swing foot has left the floor");
+  cmd->add_flag("--early-coronal-placement", a.early_coronal_placement,
+                "rule 3's sideways foot placement fades in over the swing as sqrt(h), not h: "
+                "asked for early enough for the leg to reach it");
   cmd->add_flag("--quadratic-target", a.quadratic_target,
                 "the target moves on within a 30 Hz frame with its feed-forward acceleration, "
                 "reaching the next target at the frame's end (default: with its rate alone)");
@@ -136,6 +139,7 @@ ControllerBlock with_overrides(ControllerBlock b, const WalkArgs& a) {
   if (a.quadratic_target) b.quadratic_target = true;
   if (a.mean_step_velocity) b.mean_step_velocity = true;
   if (a.swing_lift_airborne) b.swing_lift_airborne = true;
+  if (a.early_coronal_placement) b.early_coronal_placement = true;
   return b;
 }
 

@@ -39,7 +39,8 @@ struct WalkArgs {
   bool zero_feedback = false;  // every feedback gain of θ zero (the open-loop tracking)
   bool flat_stance_foot = false;
   bool mean_step_velocity = false;
-  bool swing_lift_airborne = false;  // ControllerSettings::swing_lift_airborne
+  bool swing_lift_airborne = false;      // ControllerSettings::swing_lift_airborne
+  bool early_coronal_placement = false;  // ControllerSettings::early_coronal_placement
   bool hold_swing_hip = false;
   bool quadratic_target = false;  // RolloutOptions::quadratic_target
   std::string compliance;         // HIP,KNEE,ANKLE[,T]: legs on the floor compliant (kg m², s)

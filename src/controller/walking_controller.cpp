@@ -254,8 +254,9 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   const double k_pos = dd.x() < 0 ? th.swing_pos_sag : th.swing_pos_sag_faster;
   const Quat r_sag = exp_rotation(-h * th.swing_vel_sag * tilt_axis(dv_sag)) *
                      exp_rotation(-h * k_pos * tilt_axis(dd_sag));
-  const Quat r_cor = exp_rotation(-h * th.swing_vel_cor * tilt_axis(dv_cor)) *
-                     exp_rotation(-h * th.swing_pos_cor * tilt_axis(dd_cor));
+  const double h_cor = settings_.early_coronal_placement ? std::sqrt(h) : h;
+  const Quat r_cor = exp_rotation(-h_cor * th.swing_vel_cor * tilt_axis(dv_cor)) *
+                     exp_rotation(-h_cor * th.swing_pos_cor * tilt_axis(dd_cor));
   // heading: the swing leg twists about its own axis toward the goal, so the foot lands turned
   // without moving sideways; the next stance foot carries the walk round
   const Quat twist(Eigen::AngleAxisd(h * turn, tg.orientations[sw.thigh] * -Vec3::UnitZ()));

@@ -62,6 +62,11 @@ struct ControllerSettings {
   // pushing off), and its mid-swing lift then shortens a loaded leg and sinks the body
   // (docs/walking.md, "Captured walks on a rigid foot")
   bool swing_lift_airborne = false;
+  // rule 3's coronal part fades in over the swing as √h(t) rather than h(t): the sideways step
+  // is asked for while the leg still has time to reach it. With h the target moved out only in
+  // the swing's last quarter, at ~1 m/s, and after a 200 N push the foot landed 0.11–0.15 m short
+  // of it (docs/walking.md, "Progress, heading and the lateral pushes")
+  bool early_coronal_placement = false;
 };
 
 // The legacy controller with every feed-forward mend on.

@@ -86,13 +86,15 @@ ControllerBlock controller_block_from_json(const nlohmann::json& c, const jf::Wh
   b.quadratic_target = flag(c, where, "quadratic_target");
   b.mean_step_velocity = flag(c, where, "mean_step_velocity");
   b.swing_lift_airborne = flag(c, where, "swing_lift_airborne");
+  b.early_coronal_placement = flag(c, where, "early_coronal_placement");
   if (others == OtherFields::kRefused)
     jf::known_fields(
         c, where,
         {"kt", "heading_gain", "feedforward_mended", "feedforward_mends", "compliance",
          "compliance_swing_leg_only", "compliance_touchdown_s", "compliance_before_touchdown_m",
          "compliance_stance_ankle_pitch", "flat_stance_foot", "extension_holds_swing_hip",
-         "stance_height_servo", "quadratic_target", "mean_step_velocity", "swing_lift_airborne"});
+         "stance_height_servo", "quadratic_target", "mean_step_velocity", "swing_lift_airborne",
+         "early_coronal_placement"});
   return b;
 }
 
@@ -120,6 +122,7 @@ nlohmann::json to_json(const ControllerBlock& b) {
   if (b.quadratic_target.value_or(false)) j["quadratic_target"] = true;
   if (b.mean_step_velocity.value_or(false)) j["mean_step_velocity"] = true;
   if (b.swing_lift_airborne.value_or(false)) j["swing_lift_airborne"] = true;
+  if (b.early_coronal_placement.value_or(false)) j["early_coronal_placement"] = true;
   return j;
 }
 
@@ -136,6 +139,7 @@ ControllerBlock controller_block_of(const RolloutOptions& rollout) {
   b.quadratic_target = rollout.quadratic_target;
   b.mean_step_velocity = c.mean_step_velocity;
   b.swing_lift_airborne = c.swing_lift_airborne;
+  b.early_coronal_placement = c.early_coronal_placement;
   return b;
 }
 
@@ -151,6 +155,7 @@ void apply_controller_block(const ControllerBlock& b, RolloutOptions& rollout) {
   rollout.quadratic_target = b.quadratic_target.value_or(rollout.quadratic_target);
   c.mean_step_velocity = b.mean_step_velocity.value_or(c.mean_step_velocity);
   c.swing_lift_airborne = b.swing_lift_airborne.value_or(c.swing_lift_airborne);
+  c.early_coronal_placement = b.early_coronal_placement.value_or(c.early_coronal_placement);
 }
 
 }  // namespace kw

@@ -11,7 +11,7 @@
 //    "compliance_stance_ankle_pitch": kg m² in [0, 1e4] (with compliance_swing_leg_only),
 //    "flat_stance_foot": bool, "extension_holds_swing_hip": bool,
 //    "stance_height_servo": fraction in [0, 1], "quadratic_target": bool,
-//    "mean_step_velocity": bool, "swing_lift_airborne": bool}
+//    "mean_step_velocity": bool, "swing_lift_airborne": bool, "early_coronal_placement": bool}
 #pragma once
 
 #include <optional>
@@ -37,6 +37,7 @@ struct ControllerBlock {
   std::optional<bool> quadratic_target = std::nullopt;  // RolloutOptions::quadratic_target
   std::optional<bool> mean_step_velocity = std::nullopt;
   std::optional<bool> swing_lift_airborne = std::nullopt;
+  std::optional<bool> early_coronal_placement = std::nullopt;
 };
 
 // Which fields a block's object may hold besides its own.

@@ -44,7 +44,7 @@ set_tests_properties(cli.walk_kt_overrides_theta_controller PROPERTIES PASS_REGU
 # the shipped θ file and its controller unless told otherwise; --baseline is the old default
 add_test(NAME cli.walk_default_controller COMMAND kinectwalker walk --seconds 0.5 --json)
 set_tests_properties(cli.walk_default_controller PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"controller\":{\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_before_touchdown_m\":0\\.01,\"compliance_stance_ankle_pitch\":2\\.0,\"compliance_swing_leg_only\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"theta_file\":\"[^\"]*data/theta/default\\.json\"")
+  "\"controller\":{\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_before_touchdown_m\":0\\.01,\"compliance_stance_ankle_pitch\":2\\.0,\"compliance_swing_leg_only\":true,\"early_coronal_placement\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"theta_file\":\"[^\"]*data/theta/default\\.json\"")
 add_test(NAME cli.walk_baseline_is_the_old_default COMMAND kinectwalker walk --seconds 0.5 --json --baseline)
 set_tests_properties(cli.walk_baseline_is_the_old_default PROPERTIES PASS_REGULAR_EXPRESSION
   "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"theta_file\":null")
@@ -155,7 +155,7 @@ set_tests_properties(cli.play_serve_loop_goes_on PROPERTIES PASS_REGULAR_EXPRESS
 # may name it, an unknown mend is refused
 add_test(NAME cli.walk_mended_controller COMMAND kinectwalker walk --seconds 0.5 --controller mended --json)
 set_tests_properties(cli.walk_mended_controller PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"compliance_swing_leg_only\":true,\"feedforward_mended\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"peak_floor_force_bw\"")
+  "\"compliance_swing_leg_only\":true,\"early_coronal_placement\":true,\"feedforward_mended\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"peak_floor_force_bw\"")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/theta_mended.json "{\"theta\": {}, \"controller\": {\"feedforward_mended\": true}}")
 add_test(NAME cli.walk_applies_theta_mends COMMAND kinectwalker walk --seconds 0.5 --json
          --theta ${CMAKE_CURRENT_BINARY_DIR}/theta_mended.json)
@@ -241,6 +241,9 @@ add_test(NAME cli.walk_mean_step_velocity COMMAND kinectwalker walk --seconds 0.
 set_tests_properties(cli.walk_mean_step_velocity PROPERTIES PASS_REGULAR_EXPRESSION
   "\"kt\":400\\.0,\"mean_step_velocity\":true}")
 # --swing-lift-airborne: rule 4's lift only after the swing foot's lift-off, recorded likewise
+add_test(NAME cli.walk_early_coronal_placement COMMAND kinectwalker walk --seconds 0.5 --json --early-coronal-placement)
+set_tests_properties(cli.walk_early_coronal_placement PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"early_coronal_placement\":true,")
 add_test(NAME cli.walk_swing_lift_airborne COMMAND kinectwalker walk --seconds 0.5 --json --swing-lift-airborne)
 set_tests_properties(cli.walk_swing_lift_airborne PROPERTIES PASS_REGULAR_EXPRESSION
   "\"kt\":400\\.0,\"swing_lift_airborne\":true}")

@@ -1,8 +1,11 @@
 #include "controller/walking_controller.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "character/character.h"
+#include "controller/phase_weights.h"
 #include "controller/test_walk.h"
 #include "core/error.h"
 #include "kinematics/forward_kinematics.h"
@@ -79,6 +82,36 @@ TEST(WalkingController, BodyDriftingLeftPlacesTheSwingFootFurtherLeft) {
   const GlobalPose t = target_after(drift, k);
   EXPECT_GT(t.positions[kFootR].y() - t.positions[kThighR].y(),
             nominal.positions[kFootR].y() - nominal.positions[kThighR].y() + 0.005);
+}
+
+// early_coronal_placement: early in the swing the sideways correction is √h(t), not h(t), of the
+// full one (h(0.25) = 0.156: 2.5 times as much); at the swing's end both ask for about the same
+TEST(WalkingController, EarlyCoronalPlacementAsksForTheSidewaysStepSooner) {
+  const Step s = walk()->step_at(mid_right_swing());
+  const auto sideways = [&](bool early, double phase) {
+    const int k = s.start + static_cast<int>(std::lround(phase * s.length()));
+    ControllerSettings settings;
+    settings.early_coronal_placement = early;
+    const auto foot_y = [&](const SimulatedFrame& sim) {
+      WalkingController c(character(), walk(), settings);
+      c.reset(k);
+      const GlobalPose t = forward_kinematics(character(), c.update(sim, baseline_theta()));
+      return t.positions[kFootR].y() - t.positions[kThighR].y();
+    };
+    SimulatedFrame drift = on_reference(k);
+    drift.root_velocity.y() += 0.3;
+    return std::pair{foot_y(drift) - foot_y(on_reference(k)),
+                     phase_h(double(k - s.start) / s.length())};
+  };
+  const auto [plain, h] = sideways(false, 0.25);
+  const auto [early, h_again] = sideways(true, 0.25);
+  ASSERT_GT(plain, 0.001);  // to the left, toward the drift
+  EXPECT_NEAR(early / plain, std::sqrt(1.0 / h), 0.1 * std::sqrt(1.0 / h));
+  // the step's last frame: h near 1, the two nearly the same
+  const double last = (s.length() - 1.0) / s.length();
+  const double late = sideways(false, last).first;
+  EXPECT_GT(late, plain * 3.0);
+  EXPECT_NEAR(sideways(true, last).first, late, 0.03 * late);
 }
 
 TEST(WalkingController, LowSwingFootIsLifted) {

@@ -45,7 +45,8 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
                   {"extension_holds_swing_hip", true},
                   {"stance_height_servo", 0.5},
                   {"mean_step_velocity", true},
-                  {"swing_lift_airborne", true}};
+                  {"swing_lift_airborne", true},
+                  {"early_coronal_placement", true}};
   const ControllerBlock b = controller_block_from_json(j, kWhere, OtherFields::kRefused);
   EXPECT_EQ(to_json(b), j);
   RolloutOptions rollout;
@@ -63,6 +64,7 @@ TEST(ControllerBlock, RoundTripsThroughJsonAndTheRolloutOptions) {
   EXPECT_EQ(rollout.controller.stance_height_servo, 0.5);
   EXPECT_TRUE(rollout.controller.mean_step_velocity);
   EXPECT_TRUE(rollout.controller.swing_lift_airborne);
+  EXPECT_TRUE(rollout.controller.early_coronal_placement);
   EXPECT_EQ(to_json(controller_block_of(rollout)), j);
 }
 
