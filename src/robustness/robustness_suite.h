@@ -48,8 +48,8 @@ SuiteSummary summarize(std::vector<CaseResult> results, const std::vector<SuiteC
 //  "peak_torque_nm", "p99_torque_nm", "walked_peak_torque_nm", "walked_p99_torque_nm",
 //  "torque_limit_hits", "seconds", "threads",
 //  "case_results": [{name, group, length_s, walked_s, fell, fall_reason, skipped, skip_reason,
-//  peak_torque_nm, p99_torque_nm, torque_limit_hits, airborne_share, distance_m, pace, stalled,
-//  push_start_s (push cases)}]}
+//  peak_torque_nm, p99_torque_nm, torque_limit_hits, airborne_share, distance_m, pace,
+//  heading_change_rad, stalled, push_start_s (push cases)}]}
 nlohmann::json suite_json(const SuiteSummary& summary);
 
 }  // namespace kw
