@@ -7,33 +7,36 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 KW=${KW:-./kw}
-plausible="--reference data/base_walk_plausible.bvh --controller mended"
+# the configurations were measured before the plausible walk became data/base_walk.bvh: those
+# without a reference of their own walk the surging walk they were measured on
+surging="--reference data/base_walk_surging.bvh"
+plausible="--reference data/base_walk.bvh --controller mended"
 configs=(
-  "baseline|"
+  "baseline|$surging"
   "baseline|$plausible"
   "baseline|$plausible --compliance 2,2,0.5"
   "baseline|$plausible --compliance 5,5,20"
   "baseline|$plausible --compliance 0.5,0.5,0.2,0.05,swing"
   "baseline|$plausible --stance-height 1"
   "baseline|$plausible --flat-stance-foot"
-  "data/theta/robust.json|"
-  "data/theta/robust.json|--flat-stance-foot"
-  "data/theta/robust.json|--compliance 10,10,20"
-  "data/theta/robust.json|--stance-height 1"
-  "data/theta/robust.json|--hold-swing-hip"
+  "data/theta/robust.json|$surging"
+  "data/theta/robust.json|$surging --flat-stance-foot"
+  "data/theta/robust.json|$surging --compliance 10,10,20"
+  "data/theta/robust.json|$surging --stance-height 1"
+  "data/theta/robust.json|$surging --hold-swing-hip"
 )
 configs+=(
-  "data/theta/robust_flat_suite.json|"
-  "data/theta/robust_flat_suite.json|--compliance 1,1,1,0.05,swing"
-  "data/theta/robust_flat_suite.json|--compliance 0.5,0.5,0.5,0.05,swing"
-  "data/theta/robust_flat_suite.json|--compliance 0.5,0.5,0.5,0.05,swing:0.05"
-  "data/theta/robust_trailing_leg.json|"
-  "data/theta/trailing_leg_heel_rise.json|"
-  "data/theta/robust_trailing_leg.json|--reference data/base_walk_plausible.bvh"
-  "data/theta/plausible_trailing_leg.json|--reference data/base_walk_plausible.bvh"
-  "data/theta/trailing_leg_heel_rise.json|--compliance 0.5,0.5,0.5,0.05,swing,before:0.01"
-  "data/theta/landing_leg_yields.json|"
-  "data/theta/default.json|"
+  "data/theta/robust_flat_suite.json|$surging"
+  "data/theta/robust_flat_suite.json|$surging --compliance 1,1,1,0.05,swing"
+  "data/theta/robust_flat_suite.json|$surging --compliance 0.5,0.5,0.5,0.05,swing"
+  "data/theta/robust_flat_suite.json|$surging --compliance 0.5,0.5,0.5,0.05,swing:0.05"
+  "data/theta/robust_trailing_leg.json|$surging"
+  "data/theta/trailing_leg_heel_rise.json|$surging"
+  "data/theta/robust_trailing_leg.json|--reference data/base_walk.bvh"
+  "data/theta/plausible_trailing_leg.json|--reference data/base_walk.bvh"
+  "data/theta/trailing_leg_heel_rise.json|$surging --compliance 0.5,0.5,0.5,0.05,swing,before:0.01"
+  "data/theta/landing_leg_yields.json|$surging"
+  "data/theta/default_surging_walk.json|$surging"
 )
 for c in "${configs[@]}"; do
   theta=${c%%|*}

@@ -1,6 +1,7 @@
 #include "app/cli_util.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "core/number_list.h"
 #include "core/text_split.h"
 #include "motion/retarget.h"
+#include "params/table_base_walk.h"
 #include "reference/base_walk.h"
 
 namespace kw::app {
@@ -32,6 +34,10 @@ std::string default_base_walk_path() {
   return std::string(KW_DATA_DIR) + "/base_walk.bvh";
 }
 
+std::string surging_base_walk_path() {
+  return std::string(KW_DATA_DIR) + "/base_walk_surging.bvh";
+}
+
 std::string default_param_table_path() {
   return std::string(KW_DATA_DIR) + "/params/paper_grid_robust.json";
 }
@@ -42,8 +48,29 @@ std::string default_theta_path() {
 
 Motion load_base_walk(const Skeleton& skeleton, const std::string& path) {
   const std::string p = path.empty() ? default_base_walk_path() : path;
-  if (path.empty() && !std::filesystem::exists(p)) return synthesize_base_walk(skeleton);
+  if (path.empty() && !std::filesystem::exists(p))
+    return synthesize_base_walk(skeleton, plausible_gait());
   return load_motion_bvh(skeleton, p);
+}
+
+std::string table_base_walk_path(const TableIdentity& identity) {
+  const std::filesystem::path p(identity.base_walk);
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(KW_DATA_DIR).parent_path() / p).string();
+}
+
+Motion load_base_walk_for(const Skeleton& skeleton, const ParamTable& table,
+                          const std::string& path) {
+  if (path.empty())
+    return load_table_base_walk(skeleton, table.identity,
+                                std::filesystem::path(KW_DATA_DIR).parent_path().string());
+  Motion m = load_motion_bvh(skeleton, path);
+  if (!is_table_base_walk(table.identity, m))
+    std::fprintf(stderr,
+                 "[kw] note: %s is not the base walk the table was optimised on (%s); its θ are "
+                 "blended over this walk's modulations as asked\n",
+                 path.c_str(), table.identity.base_walk.c_str());
+  return m;
 }
 
 }  // namespace kw::app

@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "app/offline_setup.h"
+#include "character/character.h"
 #include "core/error.h"
 #include "optimize/parallel_evaluation.h"
 #include "params/idw.h"
@@ -89,9 +90,8 @@ struct Sides {
   ObjectiveOptions table_objective, baseline_objective;
 };
 
-Sides read_sides(const ObjectiveProblem& problem, const CompareArgs& a) {
-  Sides s{
-      read_param_table_for(a.params, problem.skeleton), {}, problem.objective, problem.objective};
+Sides read_sides(const ObjectiveProblem& problem, ParamTable table, const CompareArgs& a) {
+  Sides s{std::move(table), {}, problem.objective, problem.objective};
   apply_controller_block(s.table.controller, s.table_objective.rollout);
   if (!a.baseline_theta.empty()) s.baseline_file = read_theta_file(a.baseline_theta);
   apply_controller_block(s.baseline_file.controller, s.baseline_objective.rollout);
@@ -168,8 +168,10 @@ nlohmann::json comparison_json(const CompareArgs& a, const Sides& sides,
 
 void run_compare(const CompareArgs& a) {
   if (!(a.half_seconds > 0)) throw InputError("--half-seconds", 0, "must be positive");
-  const GridWorld world = make_grid_world(a.reference, a.half_seconds);
-  const Sides sides = read_sides(world.problem, a);
+  ParamTable table = read_param_table_for(a.params, make_character());
+  // the test set's references are modulations of the walk the table was optimised on
+  const GridWorld world = make_table_grid_world(table, a.reference, a.half_seconds);
+  const Sides sides = read_sides(world.problem, std::move(table), a);
   const std::vector<ModulationParams> set = test_set(a.test_set);
   const Outcomes o = evaluate_sides(world.problem, sides, set, resolve_thread_count(a.threads));
   const Summary b = summarise(o.baseline), p = summarise(o.parameterized);

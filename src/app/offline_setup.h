@@ -20,5 +20,9 @@ SuiteWorld make_suite_world(WalkSetup& w, const WalkArgs& args);
 // one, named data/base_walk.bvh in the table).
 GridWorld make_grid_world(const std::string& reference, double half_seconds,
                           const ControllerBlock& controller = {});
+// The grid world of the walk `table` was optimised on: `reference` if given, else the table's own
+// base walk (params/table_base_walk.h), named as its identity names it.
+GridWorld make_table_grid_world(const ParamTable& table, const std::string& reference,
+                                double half_seconds, const ControllerBlock& controller = {});
 
 }  // namespace kw::app

@@ -100,6 +100,7 @@ void print_result(const PlayArgs& a, const PlayController& c, const PlayLoop& lo
                       : a.theta.empty()       ? "baseline"
                                               : "theta:" + a.theta;
   if (c.table) out["table"] = a.params;
+  out["reference"] = play_walk_name(c, a.reference);
   out["controller_settings"] = to_json(controller_block_of(c.options.rollout));
   out["copy"] = a.copy;
   if (loop.world().rules) out["seed"] = a.seed;
@@ -132,6 +133,19 @@ PlayController make_play_controller(const PlayArgs& a, const Skeleton& skeleton)
   return c;
 }
 
+std::shared_ptr<const ReferenceMotion> play_walk(const Skeleton& skeleton, const PlayController& c,
+                                                 const std::string& reference) {
+  return std::make_shared<const ReferenceMotion>(
+      skeleton, c.table ? load_base_walk_for(skeleton, *c.table, reference)
+                        : load_base_walk(skeleton, reference));
+}
+
+std::string play_walk_name(const PlayController& c, const std::string& reference) {
+  return !reference.empty() ? reference
+         : c.table          ? table_base_walk_path(c.table->identity)
+                            : default_base_walk_path();
+}
+
 PlayArgs with_default_controller(PlayArgs args) {
   if (!args.params.empty() || args.baseline || !args.theta.empty()) return args;
   if (std::filesystem::exists(default_param_table_path()))
@@ -148,8 +162,8 @@ void run_play(const PlayArgs& args) {
   const PlayArgs a = with_default_controller(args);
   Skeleton skeleton = make_character();
   if (a.game != "none") parse_game(a.game);  // refuse an unknown name before any work
-  auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
   const PlayController c = make_play_controller(a, skeleton);
+  const auto walk = play_walk(skeleton, c, a.reference);
   std::fprintf(stderr, "[kw] controller: %s\n", describe_controller(a, c.table.get()).c_str());
   std::unique_ptr<FileSource> file;
   if (a.input != "ws")
@@ -187,6 +201,9 @@ void add_play_command(CLI::App& app) {
   cmd->add_option("--theta", a->theta,
                   "one θ for every P (a kw tune output or the ten named gains, JSON)");
   cmd->add_flag("--baseline", a->baseline, "the baseline θ for every P instead of the table");
+  cmd->add_option("--reference", a->reference,
+                  "the walk to walk, BVH (default: a table's own base walk, else "
+                  "data/base_walk.bvh)");
   cmd->add_flag("--fast", a->fast, "as fast as possible (same results), not paced to the clock");
   cmd->add_option("--seconds", a->seconds, "play this long (default: the file's length)");
   cmd->add_flag("--loop", a->loop, "start the file over at its end");

@@ -36,6 +36,8 @@ struct PlayArgs {
   std::string copy = "trunk,arms,knees";
   // how a BVH input is read (bvh/bvh_import.h): its unit, up axis, a name table; empty: guessed
   std::string bvh_unit, bvh_up, bvh_map;
+  // the walk the biped walks (BVH); empty: a table's own base walk, else data/base_walk.bvh
+  std::string reference;
 };
 
 // `args` with the θ source filled in when none is named: the shipped table
@@ -50,6 +52,13 @@ struct PlayController {
   std::shared_ptr<const ParamTable> table;  // with --params
 };
 PlayController make_play_controller(const PlayArgs& args, const Skeleton& skeleton);
+
+// The walk the biped walks under `c`: `reference` if named, else the table's own base walk
+// (params/table_base_walk.h) with a table, else the shipped base walk.
+std::shared_ptr<const ReferenceMotion> play_walk(const Skeleton& skeleton, const PlayController& c,
+                                                 const std::string& reference);
+// the file play_walk reads
+std::string play_walk_name(const PlayController& c, const std::string& reference);
 
 // Plays and prints the result (one JSON line; a summary line before it unless args.json).
 // Throws InputError for bad arguments or input.

@@ -176,8 +176,8 @@ void run_refine(const RefineArgs& a) {
     throw InputError(a.params, 0,
                      "the table has had a robustness pass already: refine the table it came from");
   const std::string source_checksum = to_json(source)["checksum"].get<std::string>();
-  const GridWorld world =
-      make_grid_world(a.reference, half_seconds_of(source, a.params), source.controller);
+  const GridWorld world = make_table_grid_world(
+      source, a.reference, half_seconds_of(source, a.params), source.controller);
   check_same_world(source, world, a.params);
 
   // the table being refined and the record of what is done: a resumed pass's, or a new one

@@ -5,7 +5,8 @@
 // simulation: the character posed as the performer, seen from the front like a webcam would) —
 // the person in the browser tests' fake webcam video.
 // With --game stones|boxes [--seed N] it plays the game with the scripted player
-// (games/game_player.h) and draws the one frame with the most objects in play near the character.
+// (games/game_player.h) and draws the one frame with the most objects in play near the character,
+// θ as `play --game` chooses it.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -94,8 +95,14 @@ void run_render_performance(const RenderArgs& a) {
 void render_game(const RenderArgs& a) {
   const Skeleton skeleton = make_character();
   const GameKind kind = parse_game(a.game);
-  auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
-  std::unique_ptr<PlayWorld> world = make_game_world(skeleton, walk, ThetaSource(), a.game, a.seed);
+  // θ as play --game chooses it (the shipped table unless --baseline, --params or --theta)
+  PlayArgs args;
+  args.params = a.walk.params;
+  args.theta = a.walk.theta_file;
+  args.baseline = a.walk.baseline;
+  const PlayController c = make_play_controller(with_default_controller(args), skeleton);
+  std::unique_ptr<PlayWorld> world = make_game_world(
+      skeleton, play_walk(skeleton, c, a.walk.reference), c.theta, a.game, a.seed, c.options);
   const Game& game = *game_of(*world);
   const double seconds = a.walk.seconds > 0 ? a.walk.seconds : 8.0;
   const BusiestFrame best =
@@ -155,8 +162,8 @@ void render_play(const RenderArgs& a) {
   args.theta = a.walk.theta_file;
   args.baseline = a.walk.baseline;
   const Skeleton skeleton = make_character();
-  auto walk = std::make_shared<const ReferenceMotion>(skeleton, load_base_walk(skeleton));
   const PlayController c = make_play_controller(with_default_controller(args), skeleton);
+  const auto walk = play_walk(skeleton, c, a.walk.reference);
   // every frame of the file once, the last too: a looping source stops only at the ticks
   auto file = open_performance_source(skeleton, a.play, InputFormat::kAuto, /*loop=*/true);
   PlayLoopOptions o;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 
 #include "app/cli_util.h"
 #include "character/character.h"
@@ -95,9 +96,13 @@ FeedforwardMends parse_mends(const std::string& text) {
 namespace {
 
 // the (modulated, mirrored) reference of the walk options
-void set_reference(const WalkArgs& a, WalkSetup& w) {
-  Motion base = load_base_walk(w.skeleton, a.reference);
-  w.reference_name = a.reference.empty() ? default_base_walk_path() : a.reference;
+// (a table's own base walk unless --reference names one)
+void set_reference(const WalkArgs& a, const ParamTable* table, WalkSetup& w) {
+  Motion base = table ? load_base_walk_for(w.skeleton, *table, a.reference)
+                      : load_base_walk(w.skeleton, a.reference);
+  w.reference_name = !a.reference.empty() ? a.reference
+                     : table              ? table_base_walk_path(table->identity)
+                                          : default_base_walk_path();
   if (w.p.x != 0 || w.p.y != 0 || w.p.z != 0)
     base = modulate_reference(w.skeleton, base, w.p).motion;
   ReferenceMotion ref(w.skeleton, base);
@@ -106,7 +111,7 @@ void set_reference(const WalkArgs& a, WalkSetup& w) {
 
 // θ and the controller block it belongs to: the θ file's (the shipped one unless named), the
 // table's blend at P, or the hand-tuned baseline's
-ControllerBlock set_theta(const WalkArgs& a, WalkSetup& w) {
+ControllerBlock set_theta(const WalkArgs& a, const ParamTable* table, WalkSetup& w) {
   if (!a.theta_file.empty() + !a.params.empty() + a.baseline > 1)
     throw InputError("--theta", 0, "give one of --theta, --params or --baseline");
   ThetaFile file;  // the hand-tuned baseline θ under the legacy controller
@@ -114,10 +119,9 @@ ControllerBlock set_theta(const WalkArgs& a, WalkSetup& w) {
   if (w.theta_file.empty() && a.params.empty() && !a.baseline) w.theta_file = default_theta_path();
   if (!w.theta_file.empty()) file = read_theta_file(w.theta_file);
   w.theta = file.theta;
-  if (!a.params.empty()) {
-    const ParamTable table = read_param_table_for(a.params, w.skeleton);
-    w.theta = blend_theta(table, w.p);
-    file.controller = table.controller;
+  if (table) {
+    w.theta = blend_theta(*table, w.p);
+    file.controller = table->controller;
   }
   if (a.zero_feedback) w.theta = Theta::from_array({});
   return file.controller;
@@ -186,8 +190,11 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
   }
   w.model = load_model(make_mjcf(w.skeleton, w.world), &warning);
   w.p = parse_p(a.p);
-  set_reference(a, w);
-  const ControllerBlock block = with_overrides(set_theta(a, w), a);
+  std::optional<ParamTable> table;
+  if (!a.params.empty()) table = read_param_table_for(a.params, w.skeleton);
+  const ParamTable* t = table ? &*table : nullptr;
+  set_reference(a, t, w);
+  const ControllerBlock block = with_overrides(set_theta(a, t, w), a);
   if (!a.push.empty()) {
     const std::vector<double> d = parse_number_list(a.push_dir, 2, "--push-dir", "x,y");
     if (std::hypot(d[0], d[1]) < 1e-9) throw InputError("--push-dir", 0, "the direction is zero");

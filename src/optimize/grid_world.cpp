@@ -1,20 +1,9 @@
 #include "optimize/grid_world.h"
 
 #include "character/mjcf.h"
+#include "params/table_base_walk.h"
 
 namespace kw {
-
-std::string motion_bytes(const Motion& m) {
-  std::string bytes;
-  auto put = [&](double v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
-  put(m.fps);
-  for (const Pose& p : m.frames) {
-    for (int i = 0; i < 3; ++i) put(p.root_position[i]);
-    for (const Quat& q : p.rotations)
-      for (double c : {q.w(), q.x(), q.y(), q.z()}) put(c);
-  }
-  return bytes;
-}
 
 GridWorld make_grid_world(const Skeleton& skeleton, Motion base_walk,
                           const std::string& base_walk_name, double half_seconds,

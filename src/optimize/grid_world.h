@@ -22,8 +22,4 @@ GridWorld make_grid_world(const Skeleton& skeleton, Motion base_walk,
                           const std::string& base_walk_name, double half_seconds,
                           const ControllerBlock& controller = {});
 
-// The bytes a base walk's hash is taken over (fnv1a-64, TableIdentity::base_walk_hash): its frame
-// rate and every frame's numbers as raw doubles.
-std::string motion_bytes(const Motion& motion);
-
 }  // namespace kw

@@ -27,9 +27,10 @@
 // height; Winter ch. 4: the CM's forward speed varies by a few per cent to ~10 %). Footprints, the
 // stance pinning and the swing blends are the same construction on the solved root; the swing
 // foot's lowest sole corner is lifted (leg IK, a smooth window over the swing) so that it clears
-// the floor by swing_clearance in mid-swing. data/base_walk.bvh stays the kPinnedPivots walk, bit
-// for bit; plausible_gait() gives the settings of data/base_walk_plausible.bvh, whose CM path is
-// then solved once more so that the centre of pressure stays under the feet (cm_from_cop).
+// the floor by swing_clearance in mid-swing. data/base_walk_surging.bvh is the kPinnedPivots walk
+// (the base walk until 2026-12-22); plausible_gait() gives the settings of data/base_walk.bvh,
+// whose CM path is then solved once more so that the centre of pressure stays under the feet
+// (cm_from_cop).
 #pragma once
 
 #include <utility>
@@ -60,7 +61,7 @@ struct GaitDef {
 
   // how the root path is found (see the top of this file)
   enum class RootPath {
-    kPinnedPivots,  // the pinned, smoothed pass: data/base_walk.bvh
+    kPinnedPivots,  // the pinned, smoothed pass: data/base_walk_surging.bvh
     kCentreOfMass,  // the root carries the whole-body CM along a smooth path
   };
   RootPath root_path = RootPath::kPinnedPivots;
@@ -119,8 +120,8 @@ struct GaitDef {
 // along +x. cycles * cycle_frames + 1 frames (the last closes the cycle).
 Motion synthesize_base_walk(const Skeleton& skeleton, const GaitDef& gait = {});
 
-// The settings of data/base_walk_plausible.bvh: RootPath::kCentreOfMass with its figures chosen
-// to meet issue 16's goals (tests/dynamics/plausible_base_walk_test.cpp).
+// The settings of data/base_walk.bvh (the shipped base walk): RootPath::kCentreOfMass with its
+// figures chosen to meet issue 16's goals (tests/dynamics/plausible_base_walk_test.cpp).
 GaitDef plausible_gait();
 
 }  // namespace kw

@@ -16,8 +16,22 @@ set_tests_properties(cli.play_json PROPERTIES PASS_REGULAR_EXPRESSION
   "\"P_max\".*\"P_mean\".*\"calibrated\":true.*\"falls\".*\"frames\":120.*\"input_frames_reused\".*\"latency_ms_p50\".*\"latency_ms_p99\".*\"pelvis_offset_error_m\".*\"realtime_factor\".*\"upper_body_error_deg\"")
 # --copy none: the walk alone, nothing of the person (the baseline θ walks the whole file; the
 # default table's P = 0 θ falls twice in it, docs/live.md); a bad part refused
-add_test(NAME cli.play_copy_none COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/mixed.csv --copy none --baseline --fast --json)
+add_test(NAME cli.play_copy_none COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/mixed.csv --copy none --theta ${PROJECT_SOURCE_DIR}/data/theta/default.json --fast --json)
 set_tests_properties(cli.play_copy_none PROPERTIES PASS_REGULAR_EXPRESSION "\"copy\":\"none\".*\"falls\":0,")
+# a table walks on the base walk it was optimised on (the shipped tables: the surging walk); a θ
+# file on the shipped base walk
+add_test(NAME cli.play_table_walks_its_own_base_walk COMMAND kinectwalker play --input routine:wave
+         --seconds 1 --fast --json)
+set_tests_properties(cli.play_table_walks_its_own_base_walk PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"controller\":\"parameterized\".*\"reference\":\"[^\"]*data/base_walk_surging\.bvh\"")
+add_test(NAME cli.play_theta_walks_the_base_walk COMMAND kinectwalker play --input routine:wave
+         --seconds 1 --fast --json --theta ${PROJECT_SOURCE_DIR}/data/theta/default.json)
+set_tests_properties(cli.play_theta_walks_the_base_walk PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"reference\":\"[^\"]*data/base_walk\.bvh\"")
+add_test(NAME cli.walk_table_walks_its_own_base_walk COMMAND kinectwalker walk --seconds 1 --json
+         --params ${PROJECT_SOURCE_DIR}/data/params/paper_grid_robust.json)
+set_tests_properties(cli.walk_table_walks_its_own_base_walk PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"reference\":\"[^\"]*data/base_walk_surging\.bvh\"")
 add_test(NAME cli.play_bad_copy_is_an_error COMMAND kinectwalker play --input routine:wave --copy arms,legs)
 set_tests_properties(cli.play_bad_copy_is_an_error PROPERTIES WILL_FAIL TRUE)
 # --theta: one θ file for every P (here the baseline's gains written out, so the result must equal
@@ -69,12 +83,15 @@ set_tests_properties(cli.theta_unknown_controller_field_is_refused PROPERTIES PA
 # the shipped robust θ (Kt 400, heading goal; docs/walking.md) walks a reference 3 cm lower
 # through the whole 20 s evaluation and the wave performance without a fall (the baseline θ falls
 # at 3.8 s and 3 times)
+# (robust.json was tuned on the surging base walk)
 add_test(NAME cli.robust_theta_walks_a_lower_reference COMMAND kinectwalker walk --P 0,-0.03,0 --json
-         --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json)
+         --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json
+         --reference ${PROJECT_SOURCE_DIR}/data/base_walk_surging.bvh)
 set_tests_properties(cli.robust_theta_walks_a_lower_reference PROPERTIES PASS_REGULAR_EXPRESSION
   "\"fall_time_s\":null,\"fell\":false,\"floor\"")
 add_test(NAME cli.robust_theta_plays_wave_without_falls COMMAND kinectwalker play --fast --json
-         --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json)
+         --input ${PROJECT_SOURCE_DIR}/data/performances/wave.csv --theta ${PROJECT_SOURCE_DIR}/data/theta/robust.json
+         --reference ${PROJECT_SOURCE_DIR}/data/base_walk_surging.bvh)
 set_tests_properties(cli.robust_theta_plays_wave_without_falls PROPERTIES PASS_REGULAR_EXPRESSION
   "\"falls\":0,")
 # tune --also: θ scored on extra modulated references (1 generation of 0.5 s halves)
@@ -83,12 +100,12 @@ add_test(NAME cli.tune_also_references COMMAND kinectwalker-offline tune --also 
 set_tests_properties(cli.tune_also_references PROPERTIES PASS_REGULAR_EXPRESSION
   "\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"references\":3")
 set_tests_properties(cli.tune_also_references PROPERTIES FIXTURES_SETUP tuned_theta)
-# tune --also-reference: θ scored on other walks too (here the plausible base walk)
+# tune --also-reference: θ scored on other walks too (here the surging base walk)
 add_test(NAME cli.tune_also_other_walks COMMAND kinectwalker-offline tune
-         --also-reference ${PROJECT_SOURCE_DIR}/data/base_walk_plausible.bvh --iterations 1
+         --also-reference ${PROJECT_SOURCE_DIR}/data/base_walk_surging.bvh --iterations 1
          --threads 2 --half-seconds 0.5 --out ${CMAKE_CURRENT_BINARY_DIR}/tuned_other_walks.json)
 set_tests_properties(cli.tune_also_other_walks PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"also_references\":\\[\"[^\"]*base_walk_plausible\.bvh\"\\].*\"references\":2")
+  "\"also_references\":\\[\"[^\"]*base_walk_surging\.bvh\"\\].*\"references\":2")
 add_test(NAME cli.tune_also_a_missing_walk_is_an_error COMMAND kinectwalker-offline tune
          --also-reference ${CMAKE_CURRENT_BINARY_DIR}/no_such_walk.bvh --iterations 1)
 set_tests_properties(cli.tune_also_a_missing_walk_is_an_error PROPERTIES PASS_REGULAR_EXPRESSION

@@ -18,7 +18,8 @@ namespace {
 struct World {
   Skeleton sk = make_character();
   std::shared_ptr<const ReferenceMotion> walk = std::make_shared<const ReferenceMotion>(
-      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
+      // the surging base walk: the walk the baseline θ these tests play with was tuned on
+      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk_surging.bvh"));
 };
 
 World& world() {

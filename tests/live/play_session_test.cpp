@@ -19,7 +19,8 @@ struct World {
   Skeleton sk = make_character();
   ModelPtr model = load_model(make_mjcf(sk));
   std::shared_ptr<const ReferenceMotion> walk = std::make_shared<const ReferenceMotion>(
-      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk.bvh"));
+      // the surging base walk: the walk the baseline θ these tests play with was tuned on
+      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk_surging.bvh"));
 };
 
 World& world() {

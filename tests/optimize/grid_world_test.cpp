@@ -14,9 +14,9 @@ namespace {
 TEST(GridWorld, HashesTheShippedBaseWalkAsTheShippedTablesRecord) {
   const Skeleton skeleton = make_character();
   const std::string data = KW_DATA_DIR;
-  const GridWorld g =
-      make_grid_world(skeleton, load_motion_bvh(skeleton, data + "/base_walk.bvh"),
-                      "data/base_walk.bvh", 1.0, ControllerBlock{.kt = 400.0, .heading_gain = 0.1});
+  const GridWorld g = make_grid_world(
+      skeleton, load_motion_bvh(skeleton, data + "/base_walk_surging.bvh"),
+      "data/base_walk_surging.bvh", 1.0, ControllerBlock{.kt = 400.0, .heading_gain = 0.1});
   const ParamTable table = read_param_table(data + "/params/paper_grid_robust.json");
   EXPECT_EQ(g.identity, table.identity);
   EXPECT_EQ(g.problem.objective.half_seconds, 1.0);

@@ -77,10 +77,12 @@ TEST(BaseWalk, StanceFeetFlatAndSwingFeetClearTheFloor) {
   EXPECT_GT(min_swing_clearance, 0.0);
 }
 
+// The pinned walk is the base walk before the plausible one, kept as data/base_walk_surging.bvh
+// (the shipped tables were optimised on it).
 TEST(BaseWalk, ShippedFileIsTheSynthesisedWalk) {
-  const std::string path = test::project_data("base_walk.bvh");
+  const std::string path = test::project_data("base_walk_surging.bvh");
   ASSERT_TRUE(test::exists(path))
-      << "data/base_walk.bvh must be committed (kinectwalker base-walk)";
+      << "data/base_walk_surging.bvh must be committed (kinectwalker base-walk --surging)";
   const Motion shipped = load_motion_bvh(character(), path);
   ASSERT_EQ(shipped.size(), walk().size());
   for (int f = 0; f < walk().size(); ++f) {
@@ -88,11 +90,11 @@ TEST(BaseWalk, ShippedFileIsTheSynthesisedWalk) {
     const GlobalPose b = forward_kinematics(character(), shipped.frames[f]);
     for (int i = 0; i < character().size(); ++i)
       ASSERT_LT((a.positions[i] - b.positions[i]).norm(), 1e-9)
-          << "data/base_walk.bvh is stale: rerun ./kw base-walk";
+          << "data/base_walk_surging.bvh is stale: rerun ./kw base-walk --surging";
   }
 }
 
-// The centre-of-mass walk (RootPath::kCentreOfMass, data/base_walk_plausible.bvh): its floor
+// The centre-of-mass walk (RootPath::kCentreOfMass, data/base_walk.bvh): its floor
 // forces are tested in tests/dynamics/plausible_base_walk_test.cpp; here its kinematics.
 const Motion& plausible_walk() {
   static const Motion m = synthesize_base_walk(character(), plausible_gait());
@@ -125,9 +127,9 @@ TEST(PlausibleBaseWalk, NoFootGoesBelowTheFloor) {
 }
 
 TEST(PlausibleBaseWalk, ShippedFileIsTheSynthesisedWalk) {
-  const std::string path = test::project_data("base_walk_plausible.bvh");
-  ASSERT_TRUE(test::exists(path)) << "data/base_walk_plausible.bvh must be committed "
-                                     "(kinectwalker base-walk --plausible --out ...)";
+  const std::string path = test::project_data("base_walk.bvh");
+  ASSERT_TRUE(test::exists(path))
+      << "data/base_walk.bvh must be committed (kinectwalker base-walk)";
   const Motion shipped = load_motion_bvh(character(), path);
   ASSERT_EQ(shipped.size(), plausible_walk().size());
   for (int f = 0; f < plausible_walk().size(); ++f) {
@@ -135,7 +137,7 @@ TEST(PlausibleBaseWalk, ShippedFileIsTheSynthesisedWalk) {
     const GlobalPose b = forward_kinematics(character(), shipped.frames[f]);
     for (int i = 0; i < character().size(); ++i)
       ASSERT_LT((a.positions[i] - b.positions[i]).norm(), 1e-9)
-          << "data/base_walk_plausible.bvh is stale: rerun ./kw base-walk --plausible --out ...";
+          << "data/base_walk.bvh is stale: rerun ./kw base-walk";
   }
 }
 

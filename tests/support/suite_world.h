@@ -1,5 +1,6 @@
-// The robustness suite's world as `kw robustness` sets it up without options: the character, the
-// base walk, the default contacts and the legacy controller at Kt 120, the baseline θ.
+// A robustness suite's world for the baseline: the character, the surging base walk the baseline θ
+// was tuned on (data/base_walk_surging.bvh), the default contacts, the legacy controller at Kt 120
+// and the baseline θ.
 #pragma once
 
 #include <memory>
@@ -15,7 +16,7 @@ inline SuiteWorld base_walk_suite_world() {
   SuiteWorld w;
   w.skeleton = make_character();
   w.model = load_model(make_mjcf(w.skeleton, w.world));
-  w.base_walk = load_motion_bvh(w.skeleton, project_data("base_walk.bvh"));
+  w.base_walk = load_motion_bvh(w.skeleton, project_data("base_walk_surging.bvh"));
   w.reference = std::make_shared<const ReferenceMotion>(w.skeleton, w.base_walk);
   w.theta = baseline_theta();
   return w;
