@@ -3,9 +3,11 @@
 # mended"): per controller, a 20 s walk with the baseline θ and with every feedback gain zero,
 # "controller feedback fall_s peak_floor_force_bw airborne_% peak_torque_nm", from
 # `./kw walk --baseline --seconds 20 --controller C [--zero-feedback] --json`. Extra arguments go to every
-# walk (e.g. --reference FILE, --kt 20).
+# walk (e.g. --reference FILE, --kt 20); without --reference, the surging walk the baseline θ was
+# tuned on (data/base_walk_surging.bvh, the base walk when these figures were measured).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+[[ " $* " == *" --reference "* ]] || set -- --reference data/base_walk_surging.bvh "$@"
 for c in legacy first_frame_rates stance_foot_weight extension_rates start_on_floor mended; do
   for z in "" --zero-feedback; do
     ./kw walk --baseline --seconds 20 --controller "$c" $z "$@" --json | python3 -c "
