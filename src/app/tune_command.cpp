@@ -44,6 +44,7 @@ struct TuneArgs {
   double training_flight = 0.0;         // per percent of a walked case's steps in the air
   std::vector<double> training_crouch;  // m: crouched walks added to the training suite
   bool training_lean = false;           // a scripted leaning upper body added to it
+  bool training_squat = false;          // a scripted knee bend added to it
 };
 
 // the references θ is scored on: the one of the walk options, then P + each --also offset, then
@@ -105,7 +106,8 @@ void run_tune(const TuneArgs& a) {
   WalkSetup suite_setup = a.training_suite ? make_walk_setup(a.walk) : WalkSetup{};
   const SuiteWorld suite = a.training_suite ? make_suite_world(suite_setup, a.walk) : SuiteWorld{};
   const std::vector<SuiteCase> training =
-      a.training_suite ? training_suite_cases(a.training_pushes, a.training_crouch, a.training_lean)
+      a.training_suite ? training_suite_cases(a.training_pushes, a.training_crouch, a.training_lean,
+                                              a.training_squat)
                        : std::vector<SuiteCase>{};
   const auto score = [&](const Theta& theta) {
     double E = 0.0;
@@ -148,6 +150,7 @@ void run_tune(const TuneArgs& a) {
     if (a.training_flight > 0) file.record["training_flight_score"] = a.training_flight;
     if (!a.training_crouch.empty()) file.record["training_crouch_m"] = a.training_crouch;
     if (a.training_lean) file.record["training_lean"] = true;
+    if (a.training_squat) file.record["training_squat"] = true;
   }
   write_theta_file(a.out, file);
   std::printf("%s\n", to_json(file).dump().c_str());
@@ -197,6 +200,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_flag("--training-lean", args->training_lean,
                 "add a scripted person leaning their trunk sideways and forward (15 s, driving the "
                 "upper body as play does; not the suite's routine) to the training suite");
+  cmd->add_flag("--training-squat", args->training_squat,
+                "add a scripted person bending their knees 8-17 cm under way (15 s, twice; the "
+                "knees copied as play copies them; not the suite's routine) to the training suite");
   cmd->add_option("--training-phases", args->training_pushes.phases,
                   "the step phases its pushes start at (default 0.1,0.6)")
       ->delimiter(',')

@@ -40,12 +40,25 @@ std::vector<PerformanceKey> training_lean_keys(double scale, bool mirrored) {
   return keys;
 }
 
+std::vector<PerformanceKey> training_squat_keys(double scale) {
+  const auto down = [scale](double t, double drop, double lean_forward) {
+    PerformanceKey k = key(t, 0, lean_forward);
+    k.pelvis_drop = drop * scale;
+    return k;
+  };
+  return {key(0, 0, 0),         key(1.5, 0, 0),       down(2.5, 0.08, 0), down(4.0, 0.08, 0),
+          key(5.0, 0, 0),       down(6.5, 0.15, 0),   down(8.0, 0.15, 0), key(9.5, 0, 0),
+          down(10.5, 0.12, 10), down(12.0, 0.12, 10), key(13.5, 0, 0),    key(15.0, 0, 0)};
+}
+
 namespace {
 
-// the scripted lean as a performance case in memory, trunk and arms copied
-SuiteCase lean_case(const Skeleton& sk, const std::string& name, double scale, bool mirrored) {
+// a scripted person as a performance case in memory, trunk and arms copied (and the knees with
+// `knee_bend`)
+SuiteCase performance_case(const Skeleton& sk, const std::string& name,
+                           const std::vector<PerformanceKey>& keys, bool knee_bend) {
   auto perf = std::make_shared<Performance>();
-  perf->frames = render_performance_keys(sk, training_lean_keys(scale, mirrored));
+  perf->frames = render_performance_keys(sk, keys);
   perf->format = "routine";
   perf->source = name;
   SuiteCase s;
@@ -54,13 +67,15 @@ SuiteCase lean_case(const Skeleton& sk, const std::string& name, double scale, b
   s.kind = CaseKind::kPerformance;
   s.length_s = perf->frames.size() / kPoseRateHz;
   s.performance = std::move(perf);
+  s.knee_bend = knee_bend;
   return s;
 }
 
 }  // namespace
 
 std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes,
-                                            const std::vector<double>& crouches_m, bool lean) {
+                                            const std::vector<double>& crouches_m, bool lean,
+                                            bool squat) {
   SuiteConfig c;
   // a long plain walk: a θ that walks every perturbed case but not a stable cycle is no gain
   // (a third round without it fell in the 120 s walk at 30.5 s, docs/walking.md)
@@ -92,9 +107,16 @@ std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes,
   // the default falls in), three together weigh how far a lean is held
   if (lean) {
     const Skeleton sk = make_character();
-    cases.push_back(lean_case(sk, "training_lean", 1.0, false));
-    cases.push_back(lean_case(sk, "training_lean_mirrored", 1.15, true));
-    cases.push_back(lean_case(sk, "training_lean_x1.3", 1.3, false));
+    cases.push_back(performance_case(sk, "training_lean", training_lean_keys(1.0, false), false));
+    cases.push_back(
+        performance_case(sk, "training_lean_mirrored", training_lean_keys(1.15, true), false));
+    cases.push_back(
+        performance_case(sk, "training_lean_x1.3", training_lean_keys(1.3, false), false));
+  }
+  if (squat) {
+    const Skeleton sk = make_character();
+    cases.push_back(performance_case(sk, "training_squat", training_squat_keys(1.0), true));
+    cases.push_back(performance_case(sk, "training_squat_x1.15", training_squat_keys(1.15), true));
   }
   return cases;
 }

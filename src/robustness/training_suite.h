@@ -29,13 +29,22 @@ struct TrainingPushes {
 // routine, whose mixed performance stays a test):
 // a leaning upper body moves the centre of mass as no offset of the reference does while walking
 // (docs/walking.md, "The performance case split").
+// With `squat`, a scripted person bends their knees while the biped walks, copied with the trunk
+// and arms as play copies them (training_squat_keys: as written and × 1.15; not the suite's
+// routine): a pelvis that sinks and rises under way is a reference changing as it is walked,
+// which no fixed crouched walk trains (docs/walking.md, "Knee bends in training").
 std::vector<SuiteCase> training_suite_cases(const TrainingPushes& pushes = {},
                                             const std::vector<double>& crouches_m = {},
-                                            bool lean = false);
+                                            bool lean = false, bool squat = false);
 
 // The training lean's keys (performer/performance_script.h), its angles × `scale`, left and right
 // swapped if `mirrored`.
 std::vector<PerformanceKey> training_lean_keys(double scale = 1.0, bool mirrored = false);
+
+// The training squat's keys: after the calibration stand the pelvis sinks 8 cm, 15 cm, then 12 cm
+// with the trunk 10° forward, each reached in 1–1.5 s, held 1.5 s and risen from; depths ×
+// `scale`.
+std::vector<PerformanceKey> training_squat_keys(double scale = 1.0);
 
 // Σ over the cases of 1000 · (1 + the share of the case left) for each fall, 1000 for a case
 // that stalled (case_runner.h, kMinPace), 0 for a case walked to its end: below 1000 only if

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "character/character.h"
@@ -99,6 +100,31 @@ TEST(TrainingSuite, LeansDriveTheUpperBodyAndAreNotTheSuitesRoutine) {
   EXPECT_EQ(mirrored[8].arm_raise_right, 60.0);
   EXPECT_EQ(mirrored[8].arm_raise_left, 0.0);
   EXPECT_EQ(training_suite_cases().size(), 17u);  // off unless asked for
+}
+
+// a person bending their knees under way: two variants in memory with the knees copied, sinking
+// as deep as the suite's routine (15 cm) and deeper, not the suite's routine
+TEST(TrainingSuite, SquatsCopyTheKneesAndAreNotTheSuitesRoutine) {
+  const std::vector<SuiteCase> cases = training_suite_cases({}, {}, false, true);
+  ASSERT_EQ(cases.size(), 19u);
+  std::set<std::string> standard;
+  for (const SuiteCase& c : make_suite_cases(default_suite_config())) standard.insert(c.name);
+  for (size_t i = 17; i < cases.size(); ++i) {
+    const SuiteCase& c = cases[i];
+    EXPECT_EQ(standard.count(c.name), 0u) << c.name;
+    EXPECT_EQ(c.kind, CaseKind::kPerformance);
+    ASSERT_TRUE(c.performance);
+    EXPECT_NEAR(c.length_s, 15.0, 0.05) << c.name;
+    EXPECT_TRUE(c.knee_bend);
+  }
+  double deepest = 0.0, deepest_scaled = 0.0;
+  for (const PerformanceKey& k : training_squat_keys()) deepest = std::max(deepest, k.pelvis_drop);
+  for (const PerformanceKey& k : training_squat_keys(1.15))
+    deepest_scaled = std::max(deepest_scaled, k.pelvis_drop);
+  EXPECT_DOUBLE_EQ(deepest, 0.15);
+  EXPECT_NEAR(deepest_scaled, 0.1725, 1e-12);
+  EXPECT_EQ(training_squat_keys().front().pelvis_drop, 0.0);  // the calibration stand
+  EXPECT_EQ(training_squat_keys().back().pelvis_drop, 0.0);
 }
 
 // a performance case in memory runs with the tuner's candidate θ, not the world's
