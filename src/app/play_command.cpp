@@ -164,7 +164,9 @@ void run_play(const PlayArgs& args) {
   if (a.game != "none") parse_game(a.game);  // refuse an unknown name before any work
   const PlayController c = make_play_controller(a, skeleton);
   const auto walk = play_walk(skeleton, c, a.reference);
-  std::fprintf(stderr, "[kw] controller: %s\n", describe_controller(a, c.table.get()).c_str());
+  std::fprintf(stderr, "[kw] controller: %s; walk: %s\n",
+               describe_controller(a, c.table.get()).c_str(),
+               play_walk_name(c, a.reference).c_str());
   std::unique_ptr<FileSource> file;
   if (a.input != "ws")
     file =
