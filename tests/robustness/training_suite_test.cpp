@@ -74,14 +74,13 @@ TEST(TrainingSuite, CrouchesAreLoweredReferences) {
   EXPECT_EQ(cases[cases.size() - 2].name, "crouch_6cm");
 }
 
-// a leaning person drives the upper body (live play's path), three variants in memory, none a
-// standard case: the suite's mixed performance stays a test
-TEST(TrainingSuite, LeansDriveTheUpperBodyAndAreNotTheSuitesRoutine) {
-  const std::vector<SuiteCase> cases = training_suite_cases({}, {}, true);
-  ASSERT_EQ(cases.size(), 20u);
+// cases[from..] are 15 s scripted performances in memory, none a standard case, the knees copied
+// or not
+void expect_scripted_performances(const std::vector<SuiteCase>& cases, size_t from,
+                                  bool knee_bend) {
   std::set<std::string> standard;
   for (const SuiteCase& c : make_suite_cases(default_suite_config())) standard.insert(c.name);
-  for (size_t i = 17; i < cases.size(); ++i) {
+  for (size_t i = from; i < cases.size(); ++i) {
     const SuiteCase& c = cases[i];
     EXPECT_EQ(standard.count(c.name), 0u) << c.name;
     EXPECT_EQ(c.kind, CaseKind::kPerformance);
@@ -89,8 +88,16 @@ TEST(TrainingSuite, LeansDriveTheUpperBodyAndAreNotTheSuitesRoutine) {
     EXPECT_TRUE(c.performance_file.empty());
     ASSERT_TRUE(c.performance);
     EXPECT_NEAR(c.length_s, 15.0, 0.05) << c.name;
-    EXPECT_FALSE(c.knee_bend);
+    EXPECT_EQ(c.knee_bend, knee_bend) << c.name;
   }
+}
+
+// a leaning person drives the upper body (live play's path), three variants in memory, none a
+// standard case: the suite's mixed performance stays a test
+TEST(TrainingSuite, LeansDriveTheUpperBodyAndAreNotTheSuitesRoutine) {
+  const std::vector<SuiteCase> cases = training_suite_cases({}, {}, true);
+  ASSERT_EQ(cases.size(), 20u);
+  expect_scripted_performances(cases, 17, false);
   // as written, mirrored x 1.15, x 1.3: the first sideways lean goes right, then left when mirrored
   const auto plain = training_lean_keys(), mirrored = training_lean_keys(1.15, true);
   ASSERT_EQ(plain.size(), mirrored.size());
@@ -107,16 +114,7 @@ TEST(TrainingSuite, LeansDriveTheUpperBodyAndAreNotTheSuitesRoutine) {
 TEST(TrainingSuite, SquatsCopyTheKneesAndAreNotTheSuitesRoutine) {
   const std::vector<SuiteCase> cases = training_suite_cases({}, {}, false, true);
   ASSERT_EQ(cases.size(), 19u);
-  std::set<std::string> standard;
-  for (const SuiteCase& c : make_suite_cases(default_suite_config())) standard.insert(c.name);
-  for (size_t i = 17; i < cases.size(); ++i) {
-    const SuiteCase& c = cases[i];
-    EXPECT_EQ(standard.count(c.name), 0u) << c.name;
-    EXPECT_EQ(c.kind, CaseKind::kPerformance);
-    ASSERT_TRUE(c.performance);
-    EXPECT_NEAR(c.length_s, 15.0, 0.05) << c.name;
-    EXPECT_TRUE(c.knee_bend);
-  }
+  expect_scripted_performances(cases, 17, true);
   double deepest = 0.0, deepest_scaled = 0.0;
   for (const PerformanceKey& k : training_squat_keys()) deepest = std::max(deepest, k.pelvis_drop);
   for (const PerformanceKey& k : training_squat_keys(1.15))
