@@ -32,6 +32,11 @@ add_test(NAME cli.walk_table_walks_its_own_base_walk COMMAND kinectwalker walk -
          --params ${PROJECT_SOURCE_DIR}/data/params/paper_grid_robust.json)
 set_tests_properties(cli.walk_table_walks_its_own_base_walk PROPERTIES PASS_REGULAR_EXPRESSION
   "\"reference\":\"[^\"]*data/base_walk_surging\.bvh\"")
+add_test(NAME cli.walk_table_on_another_walk_says_so COMMAND kinectwalker walk --seconds 0.5 --json
+         --params ${PROJECT_SOURCE_DIR}/data/params/paper_grid_robust.json
+         --reference ${PROJECT_SOURCE_DIR}/data/base_walk.bvh)
+set_tests_properties(cli.walk_table_on_another_walk_says_so PROPERTIES PASS_REGULAR_EXPRESSION
+  "base_walk\\.bvh is not the base walk the table was optimised on \\(data/base_walk_surging\\.bvh\\)")
 add_test(NAME cli.play_bad_copy_is_an_error COMMAND kinectwalker play --input routine:wave --copy arms,legs)
 set_tests_properties(cli.play_bad_copy_is_an_error PROPERTIES WILL_FAIL TRUE)
 # --theta: one θ file for every P (here the baseline's gains written out, so the result must equal
