@@ -53,17 +53,22 @@ Motion load_base_walk(const Skeleton& skeleton, const std::string& path) {
   return load_motion_bvh(skeleton, p);
 }
 
+namespace {
+
+// where a table's relative base-walk name is taken from
+std::string project_root() {
+  return std::filesystem::path(KW_DATA_DIR).parent_path().string();
+}
+
+}  // namespace
+
 std::string table_base_walk_path(const TableIdentity& identity) {
-  const std::filesystem::path p(identity.base_walk);
-  if (p.is_absolute()) return p.string();
-  return (std::filesystem::path(KW_DATA_DIR).parent_path() / p).string();
+  return table_base_walk_file(identity, project_root());
 }
 
 Motion load_base_walk_for(const Skeleton& skeleton, const ParamTable& table,
                           const std::string& path) {
-  if (path.empty())
-    return load_table_base_walk(skeleton, table.identity,
-                                std::filesystem::path(KW_DATA_DIR).parent_path().string());
+  if (path.empty()) return load_table_base_walk(skeleton, table.identity, project_root());
   Motion m = load_motion_bvh(skeleton, path);
   if (!is_table_base_walk(table.identity, m))
     std::fprintf(stderr,

@@ -92,15 +92,20 @@ void run_render_performance(const RenderArgs& a) {
   }
 }
 
-void render_game(const RenderArgs& a) {
-  const Skeleton skeleton = make_character();
-  const GameKind kind = parse_game(a.game);
-  // θ as play --game chooses it (the shipped table unless --baseline, --params or --theta)
+// the θ source of the walk options, as play takes it
+PlayArgs play_args(const RenderArgs& a) {
   PlayArgs args;
   args.params = a.walk.params;
   args.theta = a.walk.theta_file;
   args.baseline = a.walk.baseline;
-  const PlayController c = make_play_controller(with_default_controller(args), skeleton);
+  return args;
+}
+
+void render_game(const RenderArgs& a) {
+  const Skeleton skeleton = make_character();
+  const GameKind kind = parse_game(a.game);
+  // θ as play --game chooses it (the shipped table unless --baseline, --params or --theta)
+  const PlayController c = make_play_controller(with_default_controller(play_args(a)), skeleton);
   std::unique_ptr<PlayWorld> world = make_game_world(
       skeleton, play_walk(skeleton, c, a.walk.reference), c.theta, a.game, a.seed, c.options);
   const Game& game = *game_of(*world);
@@ -156,11 +161,8 @@ void draw_frames(const mjModel* model, const std::vector<std::vector<double>>& q
 // The biped copying a performance file through the play loop, frame by frame; θ as play
 // chooses it (the shipped table unless --baseline, --params or --theta).
 void render_play(const RenderArgs& a) {
-  PlayArgs args;
+  PlayArgs args = play_args(a);
   args.input = a.play;
-  args.params = a.walk.params;
-  args.theta = a.walk.theta_file;
-  args.baseline = a.walk.baseline;
   const Skeleton skeleton = make_character();
   const PlayController c = make_play_controller(with_default_controller(args), skeleton);
   const auto walk = play_walk(skeleton, c, a.walk.reference);

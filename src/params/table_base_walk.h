@@ -18,6 +18,10 @@ std::string motion_bytes(const Motion& motion);
 // whether `motion` is the base walk `identity` was made on (same hash)
 bool is_table_base_walk(const TableIdentity& identity, const Motion& motion);
 
+// The file the identity names: a relative name (data/base_walk_surging.bvh) taken from
+// `project_root`, an absolute one as it is.
+std::string table_base_walk_file(const TableIdentity& identity, const std::string& project_root);
+
 // The table's base walk: the file its identity names (a relative name, such as
 // data/base_walk_surging.bvh, is taken from `project_root`), read for `skeleton` and checked
 // against the recorded hash. Throws InputError naming the file when it is missing, unreadable or
