@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/number_list.h"
 #include "core/text_split.h"
+#include "kinematics/heading.h"
 #include "params/idw.h"
 #include "params/theta_file.h"
 
@@ -153,7 +154,7 @@ void add_trace(const std::string& path, const mjModel* model, RolloutOptions& ro
   if (!*out) throw InputError(path, 0, "cannot write the trace");
   *out << "time,root_x,root_y,root_z,pelvis_pitch,pelvis_roll,step,phase,ref_frame,timing_offset,"
           "extended,contact_l,contact_r,dv_sag,dv_cor,dd_sag,dd_cor,swing_lift,sole_l,sole_r,"
-          "peak_torque,peak_torque_joint\n";
+          "peak_torque,peak_torque_joint,yaw_pelvis,yaw_foot_l,yaw_foot_r\n";
   rollout.on_frame = [out, model](const Simulation& sim, const WalkingController& c,
                                   const WalkerFrame& f) {
     const Vec3 r = sim.root_position();
@@ -167,7 +168,10 @@ void add_trace(const std::string& path, const mjModel* model, RolloutOptions& ro
          << ',' << s.velocity_error.x() << ',' << s.velocity_error.y() << ','
          << s.position_error.x() << ',' << s.position_error.y() << ',' << s.swing_lift << ','
          << sim.sole_height(Side::kLeft) << ',' << sim.sole_height(Side::kRight) << ','
-         << f.peak_torque << ',' << dof_name(model, f.peak_torque_dof) << '\n';
+         << f.peak_torque << ',' << dof_name(model, f.peak_torque_dof);
+    // headings (rad): the feedback's frame is the stance foot's
+    for (int b : {kPelvis, kFootL, kFootR}) *out << ',' << heading_angle(sim.body_orientation(b));
+    *out << '\n';
   };
 }
 

@@ -155,7 +155,7 @@ std::string make_mjcf(const Skeleton& sk, const MjcfOptions& o) {
   // contact parameters for every geom, the floor's and extra bodies' included
   out << "  <default>\n"
       << "    <geom condim=\"" << o.condim << "\" friction=\"" << mjcf_number(o.friction) << " "
-      << mjcf_number(o.torsional_friction) << " " << mjcf_number(o.rolling_friction)
+      << mjcf_number(o.torsional_friction()) << " " << mjcf_number(o.rolling_friction)
       << "\" solref=\"" << mjcf_number(o.solref_timeconst) << " " << mjcf_number(o.solref_dampratio)
       << "\"/>\n"
       << "  </default>\n";

@@ -44,16 +44,23 @@ struct MjcfOptions {
   double solver_tolerance = 1e-10;
 
   // contacts (applied to every geom through the model's default class)
-  double friction = 1.0;              // sliding friction coefficient (MuJoCo takes a pair's max)
-  double torsional_friction = 0.005;  // m; MuJoCo's default
-  double rolling_friction = 0.0001;   // m; MuJoCo's default
-  double solref_timeconst = 0.02;     // s; contact time constant (much softer is unstable, §6)
-  double solref_dampratio = 1.0;      // contact damping ratio (1 = critical)
-  int condim = 3;                     // contact dimensionality: normal + 2-D sliding friction
-  // room in mjData's contact list and constraint arrays: 100 contacts of 4 pyramidal rows each
-  // plus joint limits; raise them for scenes with many game objects
+  double friction = 1.0;             // sliding friction coefficient (MuJoCo takes a pair's max)
+  double rolling_friction = 0.0001;  // m; MuJoCo's default
+  double solref_timeconst = 0.02;    // s; contact time constant (much softer is unstable, §6)
+  double solref_dampratio = 1.0;     // contact damping ratio (1 = critical)
+  // A sole bears on the floor over a patch, not at the box's corners, and a patch resists
+  // spinning: with point contacts alone (condim 3) a foot on its edge or a corner turned freely
+  // under the swinging leg's yaw torque and the walk turned with it (docs/walking.md, "The stance
+  // foot spins"). condim 4 adds torsional friction, its coefficient (a length) that of a disc of
+  // this radius under uniform pressure with the sliding friction: (2/3) mu R (Coulomb). 6 cm is
+  // the disc of half the character's sole (25.8 x 9.6 cm): the heel or the forefoot bearing alone.
+  int condim = 4;  // contact dimensionality: normal, 2-D sliding friction, torsional friction
+  double contact_patch_radius = 0.06;  // m
+  double torsional_friction() const { return 2.0 / 3.0 * friction * contact_patch_radius; }
+  // room in mjData's contact list and constraint arrays: 100 contacts of 6 pyramidal rows each
+  // (2 (condim - 1)) plus joint limits; raise them for scenes with many game objects
   int max_contacts = 100;         // nconmax: contacts the model has room for
-  int max_constraint_rows = 500;  // njmax: scalar constraint rows
+  int max_constraint_rows = 700;  // njmax: scalar constraint rows
 
   // floor
   bool include_floor = true;

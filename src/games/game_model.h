@@ -77,7 +77,7 @@ struct GameModelOptions {
   unsigned seed = 1;
   // room for the objects' contacts in mjData (MjcfOptions::max_contacts, max_constraint_rows)
   int max_contacts = 300;
-  int max_constraint_rows = 1500;
+  int max_constraint_rows = 2000;
 };
 
 inline GameModelOptions default_game_model_options() {

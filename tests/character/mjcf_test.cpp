@@ -159,6 +159,25 @@ TEST(Mjcf, OptionsReachTheModel) {
   EXPECT_EQ(vec3(d.model->opt.gravity), Vec3(0, 0, -kGravity));
 }
 
+// the soles' contact patches (docs/walking.md, "The stance foot spins"): torsional friction on
+// every geom, (2/3) mu R of a disc under uniform pressure, following the sliding friction
+TEST(Mjcf, ContactsResistSpinLikeAPatch) {
+  const Skeleton sk = make_character();
+  Loaded d = load(sk);
+  const MjcfOptions o;
+  EXPECT_EQ(o.condim, 4);
+  EXPECT_NEAR(o.torsional_friction(), 2.0 / 3.0 * 1.0 * 0.06, 1e-15);
+  for (int g = 0; g < d.model->ngeom; ++g) {
+    EXPECT_EQ(d.model->geom_condim[g], 4);
+    EXPECT_NEAR(d.model->geom_friction[3 * g + 1], o.torsional_friction(), 1e-12);
+  }
+  MjcfOptions slippery;
+  slippery.friction = 0.5;
+  Loaded s = load(sk, slippery);
+  for (int g = 0; g < s.model->ngeom; ++g)
+    EXPECT_NEAR(s.model->geom_friction[3 * g + 1], 0.5 * o.torsional_friction(), 1e-12);
+}
+
 TEST(Mjcf, CharacterNeverCollidesWithItself) {
   const Skeleton sk = make_character();
   // in the air, so nothing touches the floor

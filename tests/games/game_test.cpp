@@ -10,7 +10,9 @@
 #include "character/mjcf.h"
 #include "games/game_player.h"
 #include "motion/retarget.h"
+#include "params/theta_file.h"
 #include "sim/mujoco_model.h"
+#include "support/test_data.h"
 
 namespace kw {
 namespace {
@@ -333,13 +335,19 @@ TEST(GameModel, AParkedPoolDoesNotChangeTheWalk) {
     const GameModel with = make_game_model(world().sk, kind, full);
     ModelPtr m0 = load_model(make_mjcf(world().sk, without.mjcf));
     ModelPtr m1 = load_model(make_mjcf(world().sk, with.mjcf));
-    Walker w0(world().sk, m0.get(), world().walk), w1(world().sk, m1.get(), world().walk);
+    // the shipped default on its base walk: a walk that walks the 10 s
+    const ThetaFile shipped = read_theta_file(test::project_data("theta/default.json"));
+    RolloutOptions o;
+    apply_controller_block(shipped.controller, o);
+    const auto base = std::make_shared<const ReferenceMotion>(
+        world().sk, load_motion_bvh(world().sk, test::project_data("base_walk.bvh")));
+    Walker w0(world().sk, m0.get(), base, o), w1(world().sk, m1.get(), base, o);
     ObjectPool pool(m1.get(), with);
     bool fell0 = false, fell1 = false;
     for (int k = 0; k < 300; ++k) {
       pool.hold_parked(w1.simulation());
-      fell0 |= w0.step(baseline_theta()).fell;
-      fell1 |= w1.step(baseline_theta()).fell;
+      fell0 |= w0.step(shipped.theta).fell;
+      fell1 |= w1.step(shipped.theta).fell;
     }
     const double diff = (w0.simulation().root_position() - w1.simulation().root_position()).norm();
     std::printf(

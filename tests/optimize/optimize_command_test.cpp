@@ -131,7 +131,8 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
   }
   // a corrupted table is refused with the file named
   std::string text = read_text_file(table);
-  text[text.find("\"E\": ") + 5] = '9';
+  char& digit = text[text.find("\"E\": ") + 5];
+  digit = digit == '9' ? '8' : '9';  // a digit it did not have
   const std::string bad = (dir / "bad.json").string();
   std::ofstream(bad) << text;
   const CommandRun refused = run(std::string(KW_BINARY) + " walk --params " + bad + " --json");

@@ -13,7 +13,7 @@ namespace kw {
 namespace {
 
 const SuiteWorld& world() {
-  static const SuiteWorld w = test::base_walk_suite_world();
+  static const SuiteWorld w = test::default_suite_world();
   return w;
 }
 
@@ -201,6 +201,24 @@ TEST(RobustnessSuite, MaxPushNeedsEverySmallerForceAtEveryPhase) {
   EXPECT_EQ(s.max_push_n.at("back"), 0.0);  // none listed
   EXPECT_EQ(s.fell, 2);
   EXPECT_EQ(s.walked, 8);
+}
+
+// issue 17's sideways pushes: the shipped default survives 200 N x 0.2 s to the left and to the
+// right at every phase of the step (it fell at two before the soles' contact patches resisted
+// spin: the stance foot turned on the floor and the walk with it, docs/walking.md)
+TEST(RobustnessSuite, TheDefaultSurvivesSidewaysPushesOf200NAtEveryPhase) {
+  static const SuiteWorld w = test::default_suite_world();
+  SuiteConfig config = default_suite_config();
+  config.push_forces_n = {200.0};
+  std::vector<SuiteCase> cases;
+  for (const SuiteCase& c : make_suite_cases(config))
+    if (c.kind == CaseKind::kPush && (c.push.direction == "left" || c.push.direction == "right"))
+      cases.push_back(c);
+  ASSERT_EQ(cases.size(), 8u);
+  const SuiteSummary s = run_suite(w, cases, 2);
+  for (const CaseResult& r : s.results) EXPECT_FALSE(r.fell) << r.name << ": " << r.fall_reason;
+  EXPECT_EQ(s.max_push_n.at("left"), 200.0);
+  EXPECT_EQ(s.max_push_n.at("right"), 200.0);
 }
 
 }  // namespace

@@ -127,11 +127,10 @@ TEST(TrainingSuite, SquatsCopyTheKneesAndAreNotTheSuitesRoutine) {
 
 // a performance case in memory runs with the tuner's candidate θ, not the world's
 TEST(TrainingSuite, APerformanceCaseWalksWithTheCandidate) {
-  SuiteWorld w = test::base_walk_suite_world();
-  // the shipped default and its controller (the old baseline at Kt 120 falls with any live upper
-  // body within seconds)
+  // the shipped default, its controller and its base walk (the old baseline at Kt 120 falls with
+  // any live upper body within seconds)
+  SuiteWorld w = test::default_suite_world();
   const ThetaFile shipped = read_theta_file(test::project_data("theta/default.json"));
-  apply_controller_block(shipped.controller, w.rollout);
   auto perf = std::make_shared<Performance>();
   PerformanceKey still, lean;
   lean.t = 1.5;

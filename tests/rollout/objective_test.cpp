@@ -6,7 +6,10 @@
 
 #include "character/character.h"
 #include "character/mjcf.h"
+#include "motion/retarget.h"
+#include "params/theta_file.h"
 #include "reference/base_walk.h"
+#include "support/test_data.h"
 
 namespace kw {
 namespace {
@@ -22,15 +25,20 @@ World& world() {
   return w;
 }
 
-// The baseline θ walks the base walk through the whole 20 s evaluation, both halves.
-TEST(Objective, BaselineWalksTwentySecondsBothHalves) {
+// The shipped default walks its base walk through the whole 20 s evaluation, both halves (the
+// hand-tuned baseline did on the surging walk until the soles' contact patches resisted spin,
+// docs/walking.md "The stance foot spins")
+TEST(Objective, TheDefaultWalksTwentySecondsBothHalves) {
   World& w = world();
-  const ObjectiveResult r = evaluate_objective(w.sk, w.model.get(), w.reference, baseline_theta());
+  const ReferenceMotion base(w.sk, load_motion_bvh(w.sk, test::project_data("base_walk.bvh")));
+  const ThetaFile shipped = read_theta_file(test::project_data("theta/default.json"));
+  ObjectiveOptions o;
+  apply_controller_block(shipped.controller, o.rollout);
+  const ObjectiveResult r = evaluate_objective(w.sk, w.model.get(), base, shipped.theta, o);
   for (const RolloutResult& h : r.halves) {
     EXPECT_FALSE(h.fell) << h.fall_reason << " at " << h.fall_time_s << " s";
     EXPECT_NEAR(h.seconds, 10.0, 1e-6);
-    // measured: 66 % of the reference's distance (docs/walking.md; the target is 80 %)
-    EXPECT_GT(h.distance_m, 0.5 * h.reference_distance_m);
+    EXPECT_GT(h.distance_m, 0.8 * h.reference_distance_m);
   }
   EXPECT_EQ(r.E_balance, 0.0);
   EXPECT_LT(r.E, 2000.0);

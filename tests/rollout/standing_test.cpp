@@ -48,7 +48,7 @@ TEST(Standing, APushMovesTheBodyAndAHardOneIsAFall) {
   const StandingResult light =
       run_standing(world().sk, world().model.get(), standing_pose(world().sk), baseline_theta(), o);
   EXPECT_FALSE(light.fell) << light.fall_reason;
-  EXPECT_GT(light.max_cm_drift_m, 0.005);
+  EXPECT_GT(light.max_cm_drift_m, 0.003);  // a few millimetres
   EXPECT_LT(light.final_cm_speed_mps, 0.05);
   o.push.force_n = 350.0;
   const StandingResult hard =

@@ -129,7 +129,7 @@ TEST(Walker, GoldenStateAfterTwoSecondsOfTheDefaultWalk) {
   std::string bytes(reinterpret_cast<const char*>(sim.data()->qpos),
                     sizeof(double) * sim.model()->nq);
   bytes.append(reinterpret_cast<const char*>(sim.data()->qvel), sizeof(double) * sim.model()->nv);
-  EXPECT_EQ(hash_hex(fnv1a_64(bytes)), "3c3208b353a76aba") << "the 2 s state changed";
+  EXPECT_EQ(hash_hex(fnv1a_64(bytes)), "8599e05b83bb173f") << "the 2 s state changed";
 }
 
 }  // namespace
