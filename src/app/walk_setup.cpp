@@ -41,6 +41,10 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "sliding friction of the floor and every geom (default 1)");
   cmd->add_option("--contact-stiffness", a.contact_stiffness,
                   "contact stiffness as a factor on the default (time constant 0.02 s / sqrt(F))");
+  cmd->add_option("--contact-patch", a.contact_patch,
+                  "radius of the soles' contact patch, m: torsional friction (2/3) mu R (default "
+                  "0.06; 0: point contacts without it, as measured before docs/walking.md's \"The "
+                  "stance foot spins\")");
   cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 2000)");
   cmd->add_option("--controller", a.controller,
                   "legacy (today's default), mended (every feed-forward mend of docs/walking.md) "
@@ -192,6 +196,11 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
       throw InputError("--contact-stiffness", 0, "need 0 < factor <= 100");
     scale_contact_stiffness(w.world, *a.contact_stiffness);
   }
+  if (a.contact_patch) {
+    if (!(*a.contact_patch >= 0.0 && *a.contact_patch <= 0.5))
+      throw InputError("--contact-patch", 0, "need 0 <= radius <= 0.5 m");
+    set_contact_patch(w.world, *a.contact_patch);
+  }
   w.model = load_model(make_mjcf(w.skeleton, w.world), &warning);
   w.p = parse_p(a.p);
   std::optional<ParamTable> table;
@@ -213,7 +222,9 @@ WalkSetup make_walk_setup(const WalkArgs& a) {
 }
 
 nlohmann::json floor_json(const MjcfOptions& world) {
-  return {{"friction", world.friction}, {"contact_time_constant_s", world.solref_timeconst}};
+  return {{"friction", world.friction},
+          {"contact_time_constant_s", world.solref_timeconst},
+          {"contact_patch_m", world.condim >= 4 ? world.contact_patch_radius : 0.0}};
 }
 
 nlohmann::json theta_file_json(const WalkSetup& w) {

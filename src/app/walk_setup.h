@@ -48,6 +48,8 @@ struct WalkArgs {
   // default (its spring goes as 1/timeconst²); absent: MjcfOptions' defaults
   std::optional<double> friction;
   std::optional<double> contact_stiffness;
+  // the soles' contact patch radius for torsional friction, m; 0: point contacts (condim 3)
+  std::optional<double> contact_patch;
   bool json = false;
   std::string trace;  // CSV of every 30 Hz frame
 };
@@ -68,7 +70,8 @@ struct WalkSetup {
 
 WalkSetup make_walk_setup(const WalkArgs& args);
 
-// the floor walked on: {"friction", "contact_time_constant_s"}, as the JSON outputs report it
+// the floor walked on: {"friction", "contact_time_constant_s", "contact_patch_m"}, as the JSON
+// outputs report it
 nlohmann::json floor_json(const MjcfOptions& world);
 // the θ file walked, as the JSON outputs report it: its path, or null for --baseline and --params
 nlohmann::json theta_file_json(const WalkSetup& w);

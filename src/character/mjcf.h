@@ -105,6 +105,13 @@ inline void scale_contact_stiffness(MjcfOptions& o, double factor) {
   o.solref_timeconst /= std::sqrt(factor);
 }
 
+// The soles' contact patch of `radius` m (torsional friction); 0 gives point contacts, condim 3
+// (the commands' --contact-patch).
+inline void set_contact_patch(MjcfOptions& o, double radius) {
+  o.condim = radius > 0.0 ? 4 : 3;
+  o.contact_patch_radius = radius;
+}
+
 inline MjcfOptions default_mjcf_options() {
   return {};
 }

@@ -226,9 +226,17 @@ add_test(NAME cli.single_mend_is_recorded_by_name
 set_tests_properties(cli.single_mend_is_recorded_by_name PROPERTIES PASS_REGULAR_EXPRESSION
   "\"feedforward_mends\":\\[\"extension_rates\"\\]")
 add_test(NAME cli.walk_on_another_floor_reports_it
-  COMMAND kinectwalker walk --friction 0.5 --contact-stiffness 4 --seconds 1 --json)
+  COMMAND kinectwalker walk --friction 0.5 --contact-stiffness 4 --contact-patch 0.03 --seconds 1 --json)
 set_tests_properties(cli.walk_on_another_floor_reports_it PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"floor\":\\{\"contact_time_constant_s\":0\.01,\"friction\":0\.5\\}")
+  "\"floor\":\\{\"contact_patch_m\":0\.03,\"contact_time_constant_s\":0\.01,\"friction\":0\.5\\}")
+# point contacts (the contacts before the soles' patches) are reported as a patch of 0
+add_test(NAME cli.walk_on_point_contacts_reports_it
+  COMMAND kinectwalker walk --contact-patch 0 --seconds 1 --json)
+set_tests_properties(cli.walk_on_point_contacts_reports_it PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"contact_patch_m\":0\.0,")
+add_test(NAME cli.bad_contact_patch_is_an_error COMMAND kinectwalker walk --contact-patch -0.1 --seconds 1)
+set_tests_properties(cli.bad_contact_patch_is_an_error PROPERTIES PASS_REGULAR_EXPRESSION
+  "--contact-patch.*need 0 <= radius <= 0.5 m")
 add_test(NAME cli.bad_friction_is_an_error COMMAND kinectwalker walk --friction -1 --seconds 1)
 set_tests_properties(cli.bad_friction_is_an_error PROPERTIES PASS_REGULAR_EXPRESSION
   "--friction.*need 0 < friction < 100")
