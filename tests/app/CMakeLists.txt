@@ -86,8 +86,8 @@ add_test(NAME cli.theta_unknown_controller_field_is_refused COMMAND kinectwalker
 set_tests_properties(cli.theta_unknown_controller_field_is_refused PROPERTIES PASS_REGULAR_EXPRESSION
   "controller: unknown field 'Kt'")
 # the shipped default θ walks its base walk 3 cm lower through the whole 20 s evaluation and the
-# wave performance without a fall (robust.json on the surging walk did until the soles' contact
-# patches, docs/walking.md "The stance foot spins": it falls at 4.0 s and once)
+# wave performance without a fall (these tests walked the research θ robust.json on the surging
+# walk before the default walked better than it)
 add_test(NAME cli.default_walks_a_lower_reference COMMAND kinectwalker walk --P 0,-0.03,0 --json
          --theta ${PROJECT_SOURCE_DIR}/data/theta/default.json)
 set_tests_properties(cli.default_walks_a_lower_reference PROPERTIES PASS_REGULAR_EXPRESSION
