@@ -47,10 +47,11 @@ void add_walk_options(CLI::App* cmd, WalkArgs& a) {
                   "stance foot spins\")");
   cmd->add_option("--torque-limit", a.torque_limit, "joint torque limit, N m (default 2000)");
   cmd->add_option("--controller", a.controller,
-                  "legacy (today's default), mended (every feed-forward mend of docs/walking.md) "
+                  "legacy (none of the mends), mended (every feed-forward mend of docs/walking.md) "
                   "or a list of mends: " +
                       join_fields(feedforward_mend_names(), ",") +
-                      "; default: the θ file's, else legacy");
+                      "; default: the θ file's (data/theta/default.json: extension_velocity), "
+                      "else legacy");
   cmd->add_flag("--zero-feedback", a.zero_feedback,
                 "every feedback gain zero: the reference tracked open loop");
   cmd->add_option("--stance-height", a.stance_height,

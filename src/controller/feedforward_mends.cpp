@@ -5,15 +5,17 @@
 namespace kw {
 namespace {
 
-constexpr std::array<bool FeedforwardMends::*, 4> kMembers = {
+constexpr std::array<bool FeedforwardMends::*, 5> kMembers = {
     &FeedforwardMends::first_frame_rates, &FeedforwardMends::stance_foot_weight,
-    &FeedforwardMends::extension_rates, &FeedforwardMends::start_on_floor};
+    &FeedforwardMends::extension_rates, &FeedforwardMends::extension_velocity,
+    &FeedforwardMends::start_on_floor};
 
 }  // namespace
 
 const std::vector<std::string>& feedforward_mend_names() {
   static const std::vector<std::string> names = {"first_frame_rates", "stance_foot_weight",
-                                                 "extension_rates", "start_on_floor"};
+                                                 "extension_rates", "extension_velocity",
+                                                 "start_on_floor"};
   return names;
 }
 

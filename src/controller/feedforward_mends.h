@@ -24,19 +24,24 @@ struct FeedforwardMends {
   // leg held) and its own velocity, not the next step's frozen loading frame; v_d in an extension
   // is one frame's displacement, not n frames' (it came out n times too large)
   bool extension_rates = false;
+  // v_d alone of extension_rates: one frame's displacement of the extension, the feed-forward
+  // left as legacy (the feed-forward part costs pushes and friction 0.5, this part nothing:
+  // docs/walking.md, "The extension's two mends")
+  bool extension_velocity = false;
   // the start pose is moved vertically so the lowest sole corner is on the floor (the CMU walk
   // started 15.5 mm inside it)
   bool start_on_floor = false;
 
-  static FeedforwardMends all() { return {true, true, true, true}; }
+  static FeedforwardMends all() { return {true, true, true, true, true}; }
   bool any() const {
-    return first_frame_rates || stance_foot_weight || extension_rates || start_on_floor;
+    return first_frame_rates || stance_foot_weight || extension_rates || extension_velocity ||
+           start_on_floor;
   }
   bool operator==(const FeedforwardMends&) const = default;
 };
 
 // The mends' names, in the order of the struct: first_frame_rates, stance_foot_weight,
-// extension_rates, start_on_floor.
+// extension_rates, extension_velocity, start_on_floor.
 const std::vector<std::string>& feedforward_mend_names();
 // The names of the mends `m` has on.
 std::vector<std::string> names_of(const FeedforwardMends& m);

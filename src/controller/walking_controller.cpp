@@ -195,17 +195,17 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   // and the frame counter's predecessor in an extension (n frames back after n extended frames);
   // mended, the frame before on the controller's own timeline
   Vec3 v_d;
-  if (settings_.mends.extension_rates || settings_.mends.first_frame_rates) {
-    const Pose before = extended_ > 0 && settings_.mends.extension_rates
-                            ? extended_pose(extended_ - 1)
-                            : timeline_frame(frame_ - 1);
-    const Pose& now =
-        frame_ > 0 || settings_.mends.first_frame_rates ? reference_now_ : reference_->frame(1);
-    v_d = horizontal(now.root_position - before.root_position) * fps;
+  const FeedforwardMends& m = settings_.mends;
+  if (m.extension_rates || m.extension_velocity || m.first_frame_rates) {
+    previous_ = extended_ > 0 && (m.extension_rates || m.extension_velocity)
+                    ? extended_pose(extended_ - 1)
+                    : timeline_frame(frame_ - 1);
+    const Pose& now = frame_ > 0 || m.first_frame_rates ? reference_now_ : reference_->frame(1);
+    v_d = horizontal(now.root_position - previous_.root_position) * fps;
   } else {
-    const Pose ref_a = reference_->frame(std::max(0, frame_ - 1));
+    previous_ = reference_->frame(std::max(0, frame_ - 1));
     const Pose ref_b = frame_ > 0 ? reference_now_ : reference_->frame(1);
-    v_d = horizontal(ref_b.root_position - ref_a.root_position) * fps;
+    v_d = horizontal(ref_b.root_position - previous_.root_position) * fps;
   }
   const int stance = swing == 0 ? 1 : 0;  // STOP: measure against the right foot
   const Leg& st = kLegs[stance];

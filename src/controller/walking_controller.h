@@ -121,9 +121,12 @@ class WalkingController {
   const Pose& reference_pose() const { return reference_now_; }
   const Pose& target_pose() const { return target_; }
   const ControllerStatus& status() const { return status_; }
-  // the feed-forward of the frame last tracked; its prev is also what v_d and E_track's reference
-  // velocity are measured against
+  // the feed-forward of the frame last tracked; its prev, mended, is also what v_d and E_track's
+  // reference velocity are measured against
   const Feedforward& feedforward() const { return feedforward_; }
+  // the reference frame v_d of the frame last tracked was measured from: in an extension under
+  // extension_rates or extension_velocity the extension's own previous frame
+  const Pose& previous_pose() const { return previous_; }
   const ControllerSettings& settings() const { return settings_; }
   const ReferenceMotion& reference() const { return *reference_; }
 
@@ -142,6 +145,7 @@ class WalkingController {
   Step step_;         // current step on the endless reference timeline
   int frame_ = 0;     // reference frame to track next
   int extended_ = 0;  // frames past the reference step's end
+  Pose previous_;     // v_d's predecessor (previous_pose())
   int timing_offset_ = 0;
   std::vector<Quat> stitch_;  // per-joint displacement faded out over the step
   double swing_error_prev_ = 0.0;

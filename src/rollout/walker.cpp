@@ -91,14 +91,15 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
           .count();
   const int r = controller_.status().reference_frame;
   const Feedforward& ff = controller_.feedforward();
-  const bool mended_velocity =
-      options_.controller.mends.extension_rates || options_.controller.mends.first_frame_rates;
+  const FeedforwardMends& mends = options_.controller.mends;
+  const bool mended_velocity = mends.extension_rates || mends.first_frame_rates;
   // E_track's reference velocity over the last frame: legacy from the frame counter's
-  // predecessor (none at frame 0), mended from the controller's own timeline
+  // predecessor (none at frame 0), mended from the controller's own timeline (v_d's)
+  const Pose previous = mended_velocity            ? ff.prev
+                        : mends.extension_velocity ? controller_.previous_pose()
+                                                   : reference_->frame(std::max(0, r - 1));
   const Vec3 reference_velocity =
-      (controller_.reference_pose().root_position -
-       (mended_velocity ? ff.prev : reference_->frame(std::max(0, r - 1))).root_position) *
-      fps;
+      (controller_.reference_pose().root_position - previous.root_position) * fps;
   out.track_error = tracking_error(
       skeleton_, seen.pose, controller_.reference_pose(), seen.root_velocity,
       r > 0 || mended_velocity ? reference_velocity : seen.root_velocity, options_.weights);

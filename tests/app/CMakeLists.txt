@@ -63,7 +63,7 @@ set_tests_properties(cli.walk_kt_overrides_theta_controller PROPERTIES PASS_REGU
 # the shipped θ file and its controller unless told otherwise; --baseline is the old default
 add_test(NAME cli.walk_default_controller COMMAND kinectwalker walk --seconds 0.5 --json)
 set_tests_properties(cli.walk_default_controller PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"controller\":{\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_before_touchdown_m\":0\\.01,\"compliance_stance_ankle_pitch\":2\\.0,\"compliance_swing_leg_only\":true,\"early_coronal_placement\":true,\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"theta_file\":\"[^\"]*data/theta/default\\.json\"")
+  "\"controller\":{\"compliance\":\\[0\\.5,0\\.5,0\\.5,0\\.05\\],\"compliance_before_touchdown_m\":0\\.01,\"compliance_stance_ankle_pitch\":2\\.0,\"compliance_swing_leg_only\":true,\"early_coronal_placement\":true,\"feedforward_mends\":\\[\"extension_velocity\"\\],\"heading_gain\":0\\.1,\"kt\":400\\.0}.*\"theta_file\":\"[^\"]*data/theta/default\\.json\"")
 add_test(NAME cli.walk_baseline_is_the_old_default COMMAND kinectwalker walk --seconds 0.5 --json --baseline)
 set_tests_properties(cli.walk_baseline_is_the_old_default PROPERTIES PASS_REGULAR_EXPRESSION
   "\"controller\":{\"heading_gain\":0\\.0,\"kt\":120\\.0}.*\"theta_file\":null")

@@ -190,5 +190,28 @@ TEST(FeedforwardMends, ExtensionReferenceVelocityIsOneFramesDisplacement) {
   EXPECT_LT(c.status().velocity_error.norm(), 0.05 * v.norm());
 }
 
+// extension_velocity: extension_rates' v_d without its feed-forward (docs/walking.md, "The
+// extension's two mends")
+TEST(FeedforwardMends, ExtensionVelocityMendsTheReferenceVelocityAlone) {
+  Vec3 v;
+  ControllerSettings s;
+  s.mends.extension_velocity = true;
+  const WalkingController c = extended_twice(s, &v);
+  EXPECT_LT(c.status().velocity_error.norm(), 0.05 * v.norm());
+  // the feed-forward stays the legacy one, the next step's loading frame
+  EXPECT_GT(largest_acceleration(c.feedforward()), 20.0);
+  // and v_d's predecessor is the extension's previous frame, one frame's travel back
+  const Vec3 travel =
+      horizontal(c.reference_pose().root_position - c.previous_pose().root_position);
+  EXPECT_NEAR(travel.norm() / kDt, v.norm(), 1e-9);
+}
+
+TEST(FeedforwardMends, ExtensionVelocityHasItsName) {
+  FeedforwardMends m;
+  ASSERT_TRUE(set_mend("extension_velocity", m));
+  EXPECT_EQ(names_of(m), std::vector<std::string>{"extension_velocity"});
+  EXPECT_TRUE(FeedforwardMends::all().extension_velocity);
+}
+
 }  // namespace
 }  // namespace kw
