@@ -168,8 +168,11 @@ ReferenceDynamics reference_dynamics(const Skeleton& sk, const Motion& motion,
       r.grf_horizontal_max_g = fh;
       r.grf_horizontal_max_frame = f;
     }
-    if (fz >= options.friction_min_vertical_bw)
+    if (fz >= options.friction_min_vertical_bw) {
       r.friction_needed = std::max(r.friction_needed, fh / fz);
+      r.torsion_needed_m = std::max(r.torsion_needed_m, std::abs(w.free_moment) / w.force.z());
+    }
+    r.free_moment_max_nm = std::max(r.free_moment_max_nm, std::abs(w.free_moment));
 
     // forward speeds over the steady steps (central differences of the positions)
     if (f >= steady_first && f < steady_end) {
@@ -210,7 +213,9 @@ nlohmann::json to_json(const ReferenceDynamics& r) {
           {"grf_horizontal_max_frame", r.grf_horizontal_max_frame},
           {"cop_outside_share", r.cop_outside_share},
           {"cop_outside_max_m", r.cop_outside_max_m},
-          {"friction_needed", r.friction_needed}};
+          {"friction_needed", r.friction_needed},
+          {"free_moment_max_nm", r.free_moment_max_nm},
+          {"torsion_needed_m", r.torsion_needed_m}};
 }
 
 nlohmann::json to_json(const FloorWrench& w) {
@@ -219,6 +224,7 @@ nlohmann::json to_json(const FloorWrench& w) {
           {"cop_m", {w.cop.x(), w.cop.y()}},
           {"cop_outside_m", w.cop_outside_m},
           {"cop_inside", w.cop_inside},
+          {"free_moment_nm", w.free_moment},
           {"left_down", w.left_down},
           {"right_down", w.right_down},
           {"sole_height_m", {w.sole_height_m[0], w.sole_height_m[1]}},

@@ -74,9 +74,14 @@ struct ReferenceDynamics {
   double grf_vertical_min_bw = 0.0, grf_vertical_max_bw = 0.0;  // F_z / (m g)
   double grf_horizontal_max_g = 0.0;                            // |F_h| / (m g)
   int grf_horizontal_max_frame = -1;
-  double cop_outside_share = 0.0;     // share of evaluated frames whose COP is outside
-  double cop_outside_max_m = 0.0;     // worst distance outside
-  double friction_needed = 0.0;       // max |F_h| / F_z over frames with F_z >= min_vertical
+  double cop_outside_share = 0.0;  // share of evaluated frames whose COP is outside
+  double cop_outside_max_m = 0.0;  // worst distance outside
+  double friction_needed = 0.0;    // max |F_h| / F_z over frames with F_z >= min_vertical
+  // the floor's moment about the vertical at the COP: its largest size, N m, and the torsional
+  // friction coefficient it needs (max |M_z| / F_z over the same frames, m; MuJoCo's torsional
+  // coefficient, docs/walking.md "The stance foot spins", compares with it)
+  double free_moment_max_nm = 0.0;
+  double torsion_needed_m = 0.0;
   std::vector<FloorWrench> wrenches;  // per evaluated frame
 };
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "character/character.h"
+#include "character/mjcf.h"
 #include "dynamics/reference_dynamics.h"
 #include "reference/base_walk.h"
 
@@ -30,6 +31,14 @@ TEST(PlausibleBaseWalk, FloorForcesAreAPersons) {
   EXPECT_GT(r.grf_vertical_min_bw, 0.0);
   EXPECT_LT(r.grf_vertical_max_bw, 1.5);
   EXPECT_LT(r.friction_needed, 0.3);
+}
+
+// The twist the walk asks of the floor (the moment about the vertical at the centre of pressure)
+// is within what the soles' contact patch holds (character/mjcf.h, torsional_friction()).
+TEST(PlausibleBaseWalk, TheSolesHoldItsTwist) {
+  const ReferenceDynamics& r = dynamics();
+  EXPECT_GT(r.free_moment_max_nm, 1.0);
+  EXPECT_LE(r.torsion_needed_m, default_mjcf_options().torsional_friction());
 }
 
 // The centre of pressure stays under the feet: the support polygon is the sole corners on the

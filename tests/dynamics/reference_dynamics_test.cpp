@@ -46,6 +46,8 @@ TEST(ReferenceDynamics, StandingStillNeedsTheBodyWeightUnderTheCentreOfMass) {
   EXPECT_NEAR(r.grf_horizontal_max_g, 0.0, 1e-9);
   EXPECT_EQ(r.cop_outside_share, 0.0);
   EXPECT_NEAR(r.friction_needed, 0.0, 1e-9);
+  EXPECT_NEAR(r.free_moment_max_nm, 0.0, 1e-9);
+  EXPECT_NEAR(r.torsion_needed_m, 0.0, 1e-9);
   const Vec3 com = whole_body_com(character(), forward_kinematics(character(), standing()));
   for (const FloorWrench& w : r.wrenches) {
     EXPECT_NEAR(w.force.z(), weight(), 1e-6);
