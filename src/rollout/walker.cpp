@@ -93,11 +93,10 @@ WalkerFrame Walker::step(const Theta& theta, const std::function<void()>& mid_fr
   const Feedforward& ff = controller_.feedforward();
   const FeedforwardMends& mends = options_.controller.mends;
   const bool mended_velocity = mends.extension_rates || mends.first_frame_rates;
-  // E_track's reference velocity over the last frame: legacy from the frame counter's
-  // predecessor (none at frame 0), mended from the controller's own timeline (v_d's)
-  const Pose previous = mended_velocity            ? ff.prev
-                        : mends.extension_velocity ? controller_.previous_pose()
-                                                   : reference_->frame(std::max(0, r - 1));
+  // E_track's reference velocity over the last frame, from v_d's predecessor (legacy: the frame
+  // counter's, none at frame 0; mended: the controller's own timeline's), the feed-forward's
+  // under the mended feed-forward
+  const Pose& previous = mended_velocity ? ff.prev : controller_.previous_pose();
   const Vec3 reference_velocity =
       (controller_.reference_pose().root_position - previous.root_position) * fps;
   out.track_error = tracking_error(
