@@ -37,6 +37,8 @@ struct FeedforwardMends {
     return first_frame_rates || stance_foot_weight || extension_rates || extension_velocity ||
            start_on_floor;
   }
+  // v_d in an extension is mended by either extension mend
+  bool extension_velocity_mended() const { return extension_rates || extension_velocity; }
   bool operator==(const FeedforwardMends&) const = default;
 };
 

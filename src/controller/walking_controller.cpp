@@ -196,10 +196,9 @@ void WalkingController::apply_feedback(Pose& target, const SimulatedFrame& sim, 
   // mended, the frame before on the controller's own timeline
   Vec3 v_d;
   const FeedforwardMends& m = settings_.mends;
-  if (m.extension_rates || m.extension_velocity || m.first_frame_rates) {
-    previous_ = extended_ > 0 && (m.extension_rates || m.extension_velocity)
-                    ? extended_pose(extended_ - 1)
-                    : timeline_frame(frame_ - 1);
+  if (m.extension_velocity_mended() || m.first_frame_rates) {
+    previous_ = extended_ > 0 && m.extension_velocity_mended() ? extended_pose(extended_ - 1)
+                                                               : timeline_frame(frame_ - 1);
     const Pose& now = frame_ > 0 || m.first_frame_rates ? reference_now_ : reference_->frame(1);
     v_d = horizontal(now.root_position - previous_.root_position) * fps;
   } else {
