@@ -1,5 +1,7 @@
 #include "reference/reference_motion.h"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "kinematics/mirror.h"
@@ -14,23 +16,46 @@ ReferenceMotion::ReferenceMotion(Motion motion, std::vector<Step> steps)
   choose_cycle();
 }
 
+namespace {
+
+// How far a cycle's last pose is from its first: the bodies' rotation angles summed, rad. The
+// cycle's next repetition starts from its first pose, so this is the jump the wrap makes.
+double wrap_gap(const Motion& motion, int start, int end) {
+  const Pose& a = motion.frames[start];
+  const Pose& b = motion.frames[end];
+  double gap = 0.0;
+  for (std::size_t j = 0; j < a.rotations.size(); ++j)
+    gap += a.rotations[j].angularDistance(b.rotations[j]);
+  return gap;
+}
+
+}  // namespace
+
 void ReferenceMotion::choose_cycle() {
-  // the last pair of consecutive swing steps, left and right, that is followed by another step
-  // (so both are complete: the clip's last step may be cut short)
+  // Of the pairs of consecutive swing steps, left and right, that are followed by another step (so
+  // both are complete: the clip's last step may be cut short), the one whose wrap jumps least; the
+  // later one where the gaps tie (a synthesised walk's cycles are equal). A captured walk is not
+  // periodic: its last pair may end as the person slows or turns (docs/design.md §4).
+  constexpr double kTie = 1e-3;  // rad
+  double best = std::numeric_limits<double>::infinity();
   for (int i = static_cast<int>(steps_.size()) - 3; i >= 0; --i) {
     const StepType a = steps_[i].type, b = steps_[i + 1].type;
-    if (a != StepType::kStop && b != StepType::kStop && a != b) {
-      cycle_first_step_ = i;
-      cycle_start_ = steps_[i].start;
-      cycle_end_ = steps_[i + 1].end;
-      cycle_shift_ = horizontal(motion_.frames[cycle_end_].root_position -
-                                motion_.frames[cycle_start_].root_position);
-      return;
-    }
+    if (a == StepType::kStop || b == StepType::kStop || a == b) continue;
+    const int start = steps_[i].start, end = steps_[i + 1].end;
+    const double gap = wrap_gap(motion_, start, end);
+    if (gap >= best - kTie) continue;
+    best = gap;
+    cycle_first_step_ = i;
+    cycle_start_ = start;
+    cycle_end_ = end;
   }
-  throw std::invalid_argument(
-      "reference motion needs at least two complete swing steps (left and right) to cycle; found " +
-      std::to_string(steps_.size()) + " steps");
+  if (!std::isfinite(best))
+    throw std::invalid_argument(
+        "reference motion needs at least two complete swing steps (left and right) to cycle; "
+        "found " +
+        std::to_string(steps_.size()) + " steps");
+  cycle_shift_ = horizontal(motion_.frames[cycle_end_].root_position -
+                            motion_.frames[cycle_start_].root_position);
 }
 
 Pose ReferenceMotion::frame(int k) const {

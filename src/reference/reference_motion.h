@@ -1,7 +1,8 @@
 // The reference motion the controller tracks (docs/design.md §4; Lee, Kim & Lee 2010): a walk cut
-// into steps, made endless by cycling its steady steps. After the clip's own frames it repeats its
-// last complete pair of swing steps (a left and a right, the steady gait), each repetition attached
-// by a horizontal translation only.
+// into steps, made endless by cycling its steady steps. After the clip's own frames it repeats a
+// complete pair of swing steps (a left and a right, the steady gait): of the clip's pairs the one
+// whose last pose is nearest its first, the later one on a tie, each repetition attached by a
+// horizontal translation only.
 #pragma once
 
 #include <vector>

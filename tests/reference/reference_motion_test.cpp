@@ -71,6 +71,57 @@ TEST(ReferenceMotion, CmuWalkCyclesItsSteadySteps) {
   EXPECT_LT(worst_joint_jump(r, 1000), 0.25);
 }
 
+// the bodies' rotation angles between two poses, summed
+double pose_gap(const Pose& a, const Pose& b) {
+  double gap = 0.0;
+  for (std::size_t j = 0; j < a.rotations.size(); ++j)
+    gap += a.rotations[j].angularDistance(b.rotations[j]);
+  return gap;
+}
+
+TEST(ReferenceMotion, SynthesisedWalkCyclesItsLastPair) {
+  const Motion walk = synthesize_base_walk(character());
+  const ReferenceMotion r(character(), walk);
+  const auto& steps = r.clip_steps();
+  // the clip's last step is followed by none: the last complete pair ends where it starts
+  EXPECT_EQ(r.cycle_start() + r.cycle_length(), steps.back().start);
+}
+
+TEST(ReferenceMotion, CycleAvoidsAPairThatEndsOffTheGait) {
+  // a walk whose person turns the trunk over its last pair of steps: the wrap of
+  // that pair would jump back from the bent pose, so an earlier pair repeats
+  Motion walk = synthesize_base_walk(character());
+  const ReferenceMotion plain(character(), walk);
+  const int from = plain.cycle_start();
+  for (int k = from; k < walk.size(); ++k) {
+    const double s = double(k - from) / (walk.size() - from);
+    walk.frames[k].rotations[kChest] =
+        walk.frames[k].rotations[kChest] * Quat(Eigen::AngleAxisd(0.4 * s, Vec3::UnitZ()));
+  }
+  const ReferenceMotion r(character(), walk);
+  EXPECT_LE(r.cycle_start() + r.cycle_length(), from);
+  EXPECT_LT(pose_gap(walk.frames[r.cycle_start()], walk.frames[r.cycle_start() + r.cycle_length()]),
+            0.01);
+}
+
+TEST(ReferenceMotion, CmuWalkCyclesThePairThatWrapsBest) {
+  const std::string path = test::shared_data("mocap/cmu_02_01_walk.bvh");
+  KW_REQUIRE_FILE(path);
+  const ReferenceMotion r(character(), load_motion_bvh(character(), path));
+  const auto& frames = r.motion().frames;
+  const double chosen =
+      pose_gap(frames[r.cycle_start()], frames[r.cycle_start() + r.cycle_length()]);
+  const auto& steps = r.clip_steps();
+  // every complete pair of swing steps (a third step follows it), left and right in either order
+  for (std::size_t i = 0; i + 2 < steps.size(); ++i) {
+    if (steps[i].type == StepType::kStop || steps[i + 1].type == StepType::kStop) continue;
+    if (steps[i].type == steps[i + 1].type) continue;
+    EXPECT_LE(chosen, pose_gap(frames[steps[i].start], frames[steps[i + 1].end]) + 1e-9) << i;
+  }
+  // the clip's last pair (the subject's last steps) is not the steadiest one
+  EXPECT_LT(r.cycle_start() + r.cycle_length(), steps.back().start);
+}
+
 TEST(ReferenceMotion, TooShortToCycleIsAnError) {
   Motion m;
   for (int f = 0; f < 10; ++f) m.frames.push_back(Pose::rest(character(), Vec3(0, 0, 0.92)));
