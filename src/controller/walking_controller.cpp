@@ -130,8 +130,7 @@ Pose WalkingController::stitched(const Pose& base, double t) const {
 const Pose& WalkingController::update(const SimulatedFrame& sim, const Theta& theta) {
   // contact-timing synchronisation: a swing ends at touchdown once past touchdown_phase, or when
   // the reference step has been extended too long; a STOP ends with the reference
-  const int length = std::max(1, step_.length());
-  const double t_now = static_cast<double>(frame_ - step_.start) / length;
+  const double t_now = step_.phase(frame_);
   const int swing = swing_side(step_.type);
   const bool touchdown = swing >= 0 && t_now > settings_.touchdown_phase && sim.foot_contact[swing];
   const bool ended =
@@ -143,8 +142,7 @@ const Pose& WalkingController::update(const SimulatedFrame& sim, const Theta& th
     ++extended_;
   }
 
-  const double t =
-      std::min(1.0, static_cast<double>(frame_ - step_.start) / std::max(1, step_.length()));
+  const double t = step_.phase(frame_);
   reference_now_ = extended_ > 0 ? extended_pose(extended_) : reference_->frame(frame_);
   if (edit_) edit_(reference_now_);
   target_ = stitched(reference_now_, t);

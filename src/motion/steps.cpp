@@ -1,5 +1,7 @@
 #include "motion/steps.h"
 
+#include <algorithm>
+
 namespace kw {
 
 const char* step_type_name(StepType type) {
@@ -58,7 +60,16 @@ std::vector<Step> segment_steps(const FootContacts& contacts, double fps,
     else
       steps.push_back(s);
   }
+  // a first swing shorter than the next of its side began before the clip: its phase counts from
+  // where it would have begun (a capture that starts as a foot lands)
+  if (steps.size() >= 3 && steps[0].type != StepType::kStop && steps[2].type == steps[0].type)
+    steps[0].lead_in = std::max(0, steps[2].length() - steps[0].length());
   return steps;
+}
+
+double Step::phase(int k) const {
+  const double t = static_cast<double>(k - start + lead_in) / std::max(1, length() + lead_in);
+  return std::clamp(t, 0.0, 1.0);
 }
 
 }  // namespace kw

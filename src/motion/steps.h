@@ -19,7 +19,13 @@ struct Step {
   StepType type = StepType::kStop;
   int start = 0;  // first frame
   int end = 0;    // one past the last frame: the next step's start
+  // frames of the step before `start` that the clip does not hold: a clip that begins partway
+  // through a swing (its first step shorter than the next of its kind) has its phase counted from
+  // where that swing would have begun
+  int lead_in = 0;
   int length() const { return end - start; }
+  // phase in [0, 1] of frame k (beyond the end: 1)
+  double phase(int k) const;
 };
 
 struct StepOptions {

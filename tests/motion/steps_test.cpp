@@ -40,6 +40,33 @@ TEST(Steps, FlightFramesKeepTheSwing) {
   EXPECT_EQ(steps.back().end, 6);
 }
 
+TEST(Steps, AClipThatStartsAsAFootLandsCountsThatSwingsPhaseFromBeforeIt) {
+  // 10 Hz: the left foot lands at frame 2 (the clip began late in its swing), then the right
+  // swings 6 frames and the left 6
+  const auto steps = segment_steps(contacts("0011111100000011", "1110000011111111"), 10.0);
+  ASSERT_GE(steps.size(), 3u);
+  EXPECT_EQ(steps[0].type, StepType::kLeftSwing);
+  EXPECT_EQ(steps[0].length(), 2);
+  EXPECT_EQ(steps[2].type, StepType::kLeftSwing);
+  EXPECT_EQ(steps[2].length(), 6);
+  EXPECT_EQ(steps[0].lead_in, 4);  // the rest of a 6-frame swing
+  EXPECT_DOUBLE_EQ(steps[0].phase(0), 4.0 / 6.0);
+  EXPECT_DOUBLE_EQ(steps[0].phase(1), 5.0 / 6.0);
+  // full steps keep their own phase
+  EXPECT_EQ(steps[1].lead_in, 0);
+  EXPECT_DOUBLE_EQ(steps[1].phase(steps[1].start), 0.0);
+  EXPECT_DOUBLE_EQ(steps[1].phase(steps[1].start + 3), 0.5);
+  EXPECT_DOUBLE_EQ(steps[1].phase(steps[1].end + 2), 1.0);  // extended past its end
+}
+
+TEST(Steps, AFirstStepAsLongAsTheNextIsWhole) {
+  const auto steps = segment_steps(contacts("11111100000011111111", "00000011111100000011"), 10.0);
+  ASSERT_GE(steps.size(), 3u);
+  EXPECT_EQ(steps[0].length(), steps[2].length());
+  EXPECT_EQ(steps[0].lead_in, 0);
+  EXPECT_DOUBLE_EQ(steps[0].phase(0), 0.0);
+}
+
 TEST(Steps, NamesAndMirror) {
   EXPECT_STREQ(step_type_name(StepType::kLeftSwing), "LSWING");
   EXPECT_EQ(mirrored(StepType::kLeftSwing), StepType::kRightSwing);
