@@ -1,6 +1,7 @@
 #include "motion/ground_feet.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "character/character.h"
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
+#include "motion/foot_contact.h"
 
 namespace kw {
 namespace {
@@ -16,6 +18,9 @@ constexpr int kFeet[2] = {kFootL, kFootR};
 constexpr double kFlatM = 0.01;    // heel and toe corners within this: the sole is flat
 constexpr double kStillMps = 0.3;  // and the ankle slower than this: the foot stands
 constexpr double kWindowS = 0.3;   // the floor is followed over +- this (about a step)
+// a person's minimum toe clearance in mid-swing, m (Winter 1992, "Foot trajectory in human
+// gait": 1.29 ± 0.45 cm); the box's toe end, turned about the ankle, stands in for the toes
+constexpr double kMinToeClearance = 0.013;
 
 // The floor's height at each frame: the median sole height of the feet that stand flat and still
 // within the window, averaged over the window so the correction is smooth. Where no foot stands
@@ -66,13 +71,14 @@ std::vector<double> floor_heights(const Skeleton& skeleton, const Motion& m) {
   return smooth;
 }
 
-// Turns the foot about its lateral axis through the ankle (toe up if the toe end is below the
-// floor, heel up if the heel is) until that end is on the floor, or the sole is flat if the whole
-// foot is below it (then the leg is too long there, which no turn of the foot mends).
-void lift_sole(const Skeleton& skeleton, Pose& pose, int foot) {
+// Turns the foot about its lateral axis through the ankle (toe up if the toe end is below
+// `clearance` above the floor, heel up if the heel is) until that end is at it, or the sole is
+// flat if the whole foot is below it (then the leg is too long there, which no turn of the foot
+// mends).
+void lift_sole(const Skeleton& skeleton, Pose& pose, int foot, double clearance) {
   GlobalPose g = forward_kinematics(skeleton, pose);
   const SoleHeights s0 = sole_heights(skeleton, g, foot);
-  if (s0.lowest() >= 0.0) return;
+  if (s0.lowest() >= clearance) return;
   const bool toe = s0.toe < s0.heel;
   const Quat global = g.orientations[foot];
   const Vec3 lateral = global * Vec3::UnitY();
@@ -87,7 +93,7 @@ void lift_sole(const Skeleton& skeleton, Pose& pose, int foot) {
     g.orientations[foot] = turned(mid);
     const SoleHeights s = sole_heights(skeleton, g, foot);
     const double lower = toe ? s.toe : s.heel, other = toe ? s.heel : s.toe;
-    (lower < 0.0 && lower < other ? lo : hi) = mid;
+    (lower < clearance && lower < other ? lo : hi) = mid;
   }
   const Quat parent = g.orientations[skeleton[foot].parent];
   pose.rotations[foot] = (parent.conjugate() * turned(hi)).normalized();
@@ -112,6 +118,34 @@ void level_sole(const Skeleton& skeleton, const GlobalPose& g, Pose& pose, int f
   pose.rotations[foot] = (parent.conjugate() * Quat(r)).normalized();
 }
 
+// The clearance each foot's sole keeps above the floor in each frame: 0 on the floor, and over
+// the middle half of a swing between two contacts a bump of kMinToeClearance · (1 − cos 2πu) / 2,
+// u from 0 to 1 over that half (the bump of the controller's mid-swing lift, docs/design.md §5):
+// the foot passes mid-swing as high as a person's toe, and leaves the floor (the toe's push-off
+// goes on after the ankle's lift-off) and lands as captured.
+std::vector<std::array<double, 2>> swing_clearances(const Skeleton& skeleton, const Motion& m) {
+  const FootContacts contacts = detect_foot_contacts(skeleton, m);
+  std::vector<std::array<double, 2>> clearance(m.size(), {0.0, 0.0});
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<bool>& down = side == 0 ? contacts.left : contacts.right;
+    for (int f = 0; f < m.size();) {
+      if (down[f]) {
+        ++f;
+        continue;
+      }
+      const int a = f;
+      while (f < m.size() && !down[f]) ++f;
+      if (a == 0 || f == m.size()) continue;  // a swing the clip cuts: its phase is unknown
+      for (int k = a; k < f; ++k) {
+        const double u = 2.0 * (k - a + 0.5) / (f - a) - 0.5;  // 0 at a quarter, 1 at three
+        if (u > 0.0 && u < 1.0)
+          clearance[k][side] = kMinToeClearance * 0.5 * (1.0 - std::cos(2.0 * kPi * u));
+      }
+    }
+  }
+  return clearance;
+}
+
 }  // namespace
 
 void ground_feet(const Skeleton& skeleton, Motion& motion) {
@@ -121,11 +155,11 @@ void ground_feet(const Skeleton& skeleton, Motion& motion) {
     for (int foot : kFeet) level_sole(skeleton, g, p, foot);
   }
   const std::vector<double> floor = floor_heights(skeleton, motion);
-  for (int f = 0; f < motion.size(); ++f) {
-    Pose& p = motion.frames[f];
-    p.root_position.z() -= floor[f];
-    for (int foot : kFeet) lift_sole(skeleton, p, foot);
-  }
+  for (int f = 0; f < motion.size(); ++f) motion.frames[f].root_position.z() -= floor[f];
+  const auto clearance = swing_clearances(skeleton, motion);
+  for (int f = 0; f < motion.size(); ++f)
+    for (int side = 0; side < 2; ++side)
+      lift_sole(skeleton, motion.frames[f], kFeet[side], clearance[f][side]);
 }
 
 }  // namespace kw

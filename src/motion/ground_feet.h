@@ -16,7 +16,9 @@ namespace kw {
 // shifts every frame vertically so the feet that stand flat and still stand on z = 0 (the floor
 // followed over the clip, not fitted once), then turns any foot whose sole corner is still below
 // the floor about its own lateral axis through the ankle until that corner is on it: the push-off
-// pivots on the toe tip, the heel strike on the heel, as a rigid foot can.
+// pivots on the toe tip, the heel strike on the heel, as a rigid foot can. In mid-swing the floor
+// is raised for this by up to a person's minimum toe clearance, 1.3 cm: the box's toe end, longer
+// and stiffer than toes, would otherwise graze the floor where the person's toes cleared it.
 void ground_feet(const Skeleton& skeleton, Motion& motion);
 
 }  // namespace kw

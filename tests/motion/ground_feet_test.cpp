@@ -8,6 +8,7 @@
 #include "character/character.h"
 #include "kinematics/foot_geometry.h"
 #include "kinematics/forward_kinematics.h"
+#include "motion/foot_contact.h"
 #include "motion/retarget.h"
 #include "reference/base_walk.h"
 #include "support/test_data.h"
@@ -129,6 +130,54 @@ TEST(GroundFeet, CmuWalksFlatStanceFeetStandOnTheFloor) {
   for (const Pose& p : m.frames)
     for (int foot : {kFootL, kFootR}) worst_roll = std::max(worst_roll, roll_height(p, foot));
   EXPECT_LT(worst_roll, 1e-6);
+}
+
+// The lowest sole corner of each foot in mid-swing (phase 0.4-0.6 of a swing between two
+// contacts), over the clip.
+double lowest_mid_swing(const Motion& m) {
+  const FootContacts c = detect_foot_contacts(character(), m);
+  double z = 1e9;
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<bool>& down = side == 0 ? c.left : c.right;
+    for (int f = 0; f < m.size();) {
+      if (down[f]) {
+        ++f;
+        continue;
+      }
+      const int a = f;
+      while (f < m.size() && !down[f]) ++f;
+      if (a == 0 || f == m.size()) continue;
+      for (int k = a; k < f; ++k) {
+        const double s = (k - a + 0.5) / (f - a);
+        if (s >= 0.4 && s <= 0.6)
+          z = std::min(z, sole(m.frames[k], side == 0 ? kFootL : kFootR).lowest());
+      }
+    }
+  }
+  return z;
+}
+
+// The CMU walk's rigid toe end dipped to the floor in mid-swing (turned back onto it, 0 mm);
+// a person's toes clear it by 1.3 cm there (Winter 1992), and now the box's toe end does.
+TEST(GroundFeet, CmuWalksSwingFeetClearTheFloorAsAPersonsToesDo) {
+  const std::string path = test::shared_data("mocap/cmu_02_01_walk.bvh");
+  KW_REQUIRE_FILE(path);
+  const Motion m = load_motion_bvh(character(), path);
+  EXPECT_GT(lowest_mid_swing(m), 0.009);
+}
+
+// A swing that clears the floor already is left as it is: the synthesised walk's swing feet
+// pass 2.6 cm up, and grounding turns none of them.
+TEST(GroundFeet, LeavesASwingThatClearsTheFloorAlone) {
+  const Motion before = synthesize_base_walk(character(), plausible_gait());
+  ASSERT_GT(lowest_mid_swing(before), 0.02);
+  Motion after = before;
+  ground_feet(character(), after);
+  for (int f = 0; f < before.size(); ++f)
+    for (int foot : {kFootL, kFootR})
+      EXPECT_NEAR(sole(after.frames[f], foot).toe - sole(after.frames[f], foot).heel,
+                  sole(before.frames[f], foot).toe - sole(before.frames[f], foot).heel, 1e-6)
+          << f;
 }
 
 }  // namespace
