@@ -1,5 +1,5 @@
 // kinectwalker optimize --grid paper|smoke [--out FILE] [--checkpoint FILE] [--resume]
-//                       [--threads N] [--seed S] [--reference FILE]
+//                       [--threads N] [--seed S] [--reference FILE] [--theta FILE]
 // The grid optimisation of Lee & Kwon 2017 §4.2–§5 (docs/design.md §8): θ* per grid point by
 // CMA-ES, written as a parameter table (params/param_table.h). Checkpoints after every generation;
 // --resume continues from the checkpoint with at most one generation lost and ends with the table
@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "optimize/grid_optimizer.h"
 #include "optimize/mpi_evaluator.h"
+#include "params/theta_file.h"
 
 namespace kw::app {
 namespace {
@@ -28,6 +29,7 @@ struct OptimizeArgs {
   int threads = 0;  // 0: all cores (per rank under MPI)
   unsigned long long seed = 1;
   std::string reference;               // base walk BVH; empty: the shipped one
+  std::string theta;                   // θ file: its controller block and, as the start, its gains
   std::optional<double> kt;            // the tracking stiffness θ is optimised under, 1/s²
   std::optional<double> heading_gain;  // the controller's heading gain
 };
@@ -44,8 +46,17 @@ GridSettings settings_for(const OptimizeArgs& a) {
   if (a.kt && !(*a.kt > 0)) throw InputError("--kt", 0, "must be positive");
   if (a.heading_gain && !(*a.heading_gain >= 0))
     throw InputError("--heading-gain", 0, "must not be negative");
-  s.kt = a.kt.value_or(s.kt);
-  s.heading_gain = a.heading_gain.value_or(s.heading_gain);
+  if (!a.theta.empty()) {
+    // the grid under the θ file's controller, from its gains; kt and heading_gain stay set
+    const ThetaFile file = read_theta_file(a.theta);
+    const ControllerBlock defaults = s.controller;
+    s.controller = file.controller;
+    s.controller.kt = file.controller.kt.value_or(*defaults.kt);
+    s.controller.heading_gain = file.controller.heading_gain.value_or(*defaults.heading_gain);
+    s.start_theta = file.theta.to_array();
+  }
+  if (a.kt) s.controller.kt = *a.kt;
+  if (a.heading_gain) s.controller.heading_gain = *a.heading_gain;
   return s;
 }
 
@@ -149,9 +160,7 @@ void drive(const OptimizeArgs& a, const GridSettings& settings, const GridWorld&
 
 void run_optimize(const OptimizeArgs& a) {
   const GridSettings settings = settings_for(a);
-  const GridWorld world =
-      make_grid_world(a.reference, settings.half_seconds,
-                      {.kt = settings.kt, .heading_gain = settings.heading_gain});
+  const GridWorld world = make_grid_world(a.reference, settings.half_seconds, settings.controller);
   ThreadedEvaluator local(world.problem, a.threads);
   if (!launched_by_mpi()) {
     drive(a, settings, world, local, local.threads(), 1);
@@ -186,6 +195,10 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "evaluation threads per process (default: all)");
   cmd->add_option("--seed", args->seed, "random seed (default 1)");
   cmd->add_option("--reference", args->reference, "base walk, BVH (default data/base_walk.bvh)");
+  cmd->add_option("--theta", args->theta,
+                  "θ file: the grid is optimised under its controller block, each point starting "
+                  "from its gains until a neighbour has succeeded (default: the baseline θ under "
+                  "the legacy controller)");
   cmd->add_option("--kt", args->kt,
                   "tracking stiffness Kt the table is optimised under, 1/s² (default 120)");
   cmd->add_option("--heading-gain", args->heading_gain,

@@ -48,30 +48,34 @@ GridSettings smoke_grid_settings() {
 }
 
 nlohmann::json to_json(const GridSettings& s) {
-  return {{"grid", s.grid.name},
-          {"half_seconds", s.half_seconds},
-          {"lambda", s.lambda},
-          {"sigma0", s.sigma0},
-          {"max_iterations", s.max_iterations},
-          {"give_up_iterations", s.give_up_iterations},
-          {"success_E", s.success_E},
-          {"failure_E", s.failure_E},
-          {"scale", s.scale},
-          {"max_stages", s.max_stages},
-          {"k1", s.k1},
-          {"theta_lower", s.theta_lower},
-          {"theta_upper", s.theta_upper},
-          {"evaluate_initial_mean", s.evaluate_initial_mean},
-          {"seed", s.seed},
-          {"kt", s.kt},
-          {"heading_gain", s.heading_gain}};
+  nlohmann::json j = {{"grid", s.grid.name},
+                      {"half_seconds", s.half_seconds},
+                      {"lambda", s.lambda},
+                      {"sigma0", s.sigma0},
+                      {"max_iterations", s.max_iterations},
+                      {"give_up_iterations", s.give_up_iterations},
+                      {"success_E", s.success_E},
+                      {"failure_E", s.failure_E},
+                      {"scale", s.scale},
+                      {"max_stages", s.max_stages},
+                      {"k1", s.k1},
+                      {"theta_lower", s.theta_lower},
+                      {"theta_upper", s.theta_upper},
+                      {"evaluate_initial_mean", s.evaluate_initial_mean},
+                      {"seed", s.seed}};
+  // kt and heading_gain always, the block's other settings where on; the start θ where it is not
+  // the baseline's: the settings of a run under the legacy controller read as they always did
+  j.update(to_json(s.controller));
+  if (s.start_theta != baseline_theta().to_array()) j["start_theta"] = s.start_theta;
+  return j;
 }
 
 nlohmann::json with_default_controller(nlohmann::json settings) {
   const GridSettings defaults;
   if (settings.is_object()) {
-    if (!settings.contains("kt")) settings["kt"] = defaults.kt;
-    if (!settings.contains("heading_gain")) settings["heading_gain"] = defaults.heading_gain;
+    if (!settings.contains("kt")) settings["kt"] = *defaults.controller.kt;
+    if (!settings.contains("heading_gain"))
+      settings["heading_gain"] = *defaults.controller.heading_gain;
   }
   return settings;
 }
@@ -87,7 +91,7 @@ ModulationParams GridOptimizer::current_p() const {
 
 void GridOptimizer::start_stage() {
   const ModulationParams p = current_p();
-  start_theta_ = knn_initial_mean(done_, p, settings_.k1);
+  start_theta_ = knn_initial_mean(done_, p, settings_.k1, settings_.start_theta);
   CmaesOptions o;
   o.lambda = settings_.lambda;
   o.sigma0 = settings_.sigma0;
@@ -199,8 +203,7 @@ ParamTable GridOptimizer::table() const {
   t.identity = identity_;
   t.grid = settings_.grid;
   t.settings = to_json(settings_);
-  t.controller.kt = settings_.kt;
-  t.controller.heading_gain = settings_.heading_gain;
+  t.controller = settings_.controller;
   t.points = done_;
   return t;
 }

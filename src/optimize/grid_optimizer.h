@@ -23,6 +23,7 @@
 #include "optimize/cmaes.h"
 #include "optimize/generation_evaluator.h"
 #include "optimize/grid_schedule.h"
+#include "params/controller_block.h"
 
 namespace kw {
 
@@ -46,10 +47,14 @@ struct GridSettings {
   double theta_upper = 3.0;
   bool evaluate_initial_mean = true;  // evaluate the start θ with the first generation
   std::uint64_t seed = 1;             // seeds every stage's CMA-ES
-  // the controller θ is optimised under (docs/walking.md): tracking stiffness Kt and the heading
-  // gain; a checkpoint or table without them was made under these defaults
-  double kt = default_tracking_gains().kt;
-  double heading_gain = ControllerSettings{}.heading_gain;
+  // the controller θ is optimised under (docs/walking.md, params/controller_block.h): its kt and
+  // heading_gain always set (a checkpoint or table without them was made under these defaults),
+  // the other settings where a θ file's block names them (kw optimize --theta)
+  ControllerBlock controller = {.kt = default_tracking_gains().kt,
+                                .heading_gain = ControllerSettings{}.heading_gain};
+  // where CMA-ES starts a point that has no successful neighbour yet (the first one): the
+  // baseline θ, or the θ file's gains (kw optimize --theta)
+  std::array<double, Theta::kSize> start_theta = baseline_theta().to_array();
 };
 
 // The paper's set-up: 45 points, 10 s halves, λ = 24, 200 iterations, E < 2000 / > 3000.

@@ -37,12 +37,13 @@ ModulationParams stage_point(const ModulationParams& requested, double scale, in
   return {requested.x * f, requested.y * f, requested.z * f};
 }
 
-std::array<double, Theta::kSize> knn_initial_mean(const std::vector<TablePoint>& done,
-                                                  const ModulationParams& p, int k1) {
+std::array<double, Theta::kSize> knn_initial_mean(
+    const std::vector<TablePoint>& done, const ModulationParams& p, int k1,
+    const std::array<double, Theta::kSize>& fallback) {
   std::vector<std::pair<double, const TablePoint*>> near;
   for (const TablePoint& t : done)
     if (t.success) near.emplace_back((t.effective_P.vec() - p.vec()).norm(), &t);
-  if (near.empty() || k1 < 1) return baseline_theta().to_array();
+  if (near.empty() || k1 < 1) return fallback;
   std::stable_sort(near.begin(), near.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   near.resize(std::min<size_t>(near.size(), static_cast<size_t>(k1)));

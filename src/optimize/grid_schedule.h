@@ -27,9 +27,10 @@ std::uint64_t stage_seed(std::uint64_t seed, int position, int stage);
 ModulationParams stage_point(const ModulationParams& requested, double scale, int stage);
 
 // The initial mean for a point at `p` (k-nearest-neighbour regression): the plain average θ* of
-// the k1 successful `done` points nearest to `p` (by effective P, ties in table order); the
-// baseline θ when there is none.
-std::array<double, Theta::kSize> knn_initial_mean(const std::vector<TablePoint>& done,
-                                                  const ModulationParams& p, int k1);
+// the k1 successful `done` points nearest to `p` (by effective P, ties in table order);
+// `fallback` (the run's start θ) when there is none.
+std::array<double, Theta::kSize> knn_initial_mean(
+    const std::vector<TablePoint>& done, const ModulationParams& p, int k1,
+    const std::array<double, Theta::kSize>& fallback = baseline_theta().to_array());
 
 }  // namespace kw

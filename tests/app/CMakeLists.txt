@@ -260,6 +260,10 @@ set_tests_properties(cli.runtime_lists_no_offline_command PROPERTIES
   FAIL_REGULAR_EXPRESSION "\n  (robustness|tune|optimize|refine|compare|report) ")
 add_test(NAME cli.offline_has_optimize COMMAND kinectwalker-offline optimize --help)
 set_tests_properties(cli.offline_has_optimize PROPERTIES PASS_REGULAR_EXPRESSION "--grid")
+# kw optimize --theta: the grid under a θ file's controller, from its gains
+add_test(NAME cli.optimize_under_theta
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/optimize_under_theta.sh
+                 $<TARGET_FILE:kinectwalker-offline> ${PROJECT_SOURCE_DIR}/data/theta/default.json)
 add_test(NAME cli.runtime_links_no_optimiser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_links_no_optimiser.sh
                  $<TARGET_FILE:kinectwalker> $<TARGET_FILE:kinectwalker-offline>)

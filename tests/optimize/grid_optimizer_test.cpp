@@ -94,7 +94,7 @@ TEST(GridOptimizer, SavedSettingsWithoutControllerMeanTheDefaults) {
   old.erase("kt");
   old.erase("heading_gain");
   EXPECT_EQ(with_default_controller(old), to_json(s));
-  s.kt = 400.0;
+  s.controller.kt = 400.0;
   EXPECT_NE(with_default_controller(old), to_json(s));
   // fields that are there stay as saved
   nlohmann::json stiff = to_json(s);
@@ -170,6 +170,35 @@ TEST(GridOptimizer, StagesStartAtTheKNearestMean) {
     }
   }
   EXPECT_EQ(e.batches[0].candidates.back().to_array(), baseline_theta().to_array());
+}
+
+// Under a θ file's controller (kw optimize --theta): the first point starts at the file's gains,
+// the table carries the whole controller block, and the settings name both, so a resume under
+// another controller or start is refused.
+TEST(GridOptimizer, RunsUnderAThetaFilesControllerFromItsGains) {
+  GridSettings s = test_settings();
+  Theta start = baseline_theta();
+  start.swing_height_pos = 0.45;
+  start.stance_pos = 0.8;
+  s.start_theta = start.to_array();
+  s.controller.kt = 400.0;
+  s.controller.heading_gain = 0.1;
+  s.controller.early_coronal_placement = true;
+  s.controller.mends = FeedforwardMends{.extension_velocity = true};
+  SyntheticEvaluator e;
+  GridOptimizer g(s, test_identity());
+  const ParamTable t = run_all(g, e);
+  EXPECT_EQ(e.batches[0].candidates.back().to_array(), start.to_array());
+  // a point after the first starts from its done neighbours, not from the file
+  EXPECT_EQ(knn_initial_mean({}, {0, 0, 0}, 4, s.start_theta), start.to_array());
+  EXPECT_EQ(to_json(t.controller), to_json(s.controller));
+  const nlohmann::json saved = to_json(s);
+  EXPECT_EQ(saved["kt"], 400.0);
+  EXPECT_EQ(saved["early_coronal_placement"], true);
+  EXPECT_EQ(saved["start_theta"].size(), static_cast<size_t>(Theta::kSize));
+  // a run from the baseline under the legacy controller saves its settings as before
+  EXPECT_FALSE(to_json(test_settings()).contains("start_theta"));
+  EXPECT_FALSE(to_json(test_settings()).contains("early_coronal_placement"));
 }
 
 TEST(GridOptimizer, SameSeedSameTableOtherSeedOtherTable) {
