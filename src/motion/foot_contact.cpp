@@ -38,4 +38,19 @@ FootContacts detect_foot_contacts(const Skeleton& skeleton, const Motion& motion
   return c;
 }
 
+std::vector<std::pair<int, int>> swings_between_contacts(const std::vector<bool>& down) {
+  std::vector<std::pair<int, int>> swings;
+  const int n = static_cast<int>(down.size());
+  for (int f = 0; f < n;) {
+    if (down[f]) {
+      ++f;
+      continue;
+    }
+    const int a = f;
+    while (f < n && !down[f]) ++f;
+    if (a > 0 && f < n) swings.emplace_back(a, f);
+  }
+  return swings;
+}
+
 }  // namespace kw

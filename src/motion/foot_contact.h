@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "motion/motion.h"
@@ -20,6 +21,11 @@ struct FootContacts {
 
 FootContacts detect_foot_contacts(const Skeleton& skeleton, const Motion& motion,
                                   const FootContactOptions& options = {});
+
+// A foot's swings between two contacts: the [start, end) runs of frames with the foot up that have
+// a contact before and after (a swing the clip cuts at either end is left out: its phase is
+// unknown).
+std::vector<std::pair<int, int>> swings_between_contacts(const std::vector<bool>& down);
 
 // World positions of both ankles per frame (left, right).
 std::vector<std::array<Vec3, 2>> ankle_trajectories(const Skeleton& skeleton, const Motion& motion);

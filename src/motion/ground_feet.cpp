@@ -127,21 +127,12 @@ std::vector<std::array<double, 2>> swing_clearances(const Skeleton& skeleton, co
   const FootContacts contacts = detect_foot_contacts(skeleton, m);
   std::vector<std::array<double, 2>> clearance(m.size(), {0.0, 0.0});
   for (int side = 0; side < 2; ++side) {
-    const std::vector<bool>& down = side == 0 ? contacts.left : contacts.right;
-    for (int f = 0; f < m.size();) {
-      if (down[f]) {
-        ++f;
-        continue;
-      }
-      const int a = f;
-      while (f < m.size() && !down[f]) ++f;
-      if (a == 0 || f == m.size()) continue;  // a swing the clip cuts: its phase is unknown
-      for (int k = a; k < f; ++k) {
-        const double u = 2.0 * (k - a + 0.5) / (f - a) - 0.5;  // 0 at a quarter, 1 at three
+    for (const auto& [a, b] : swings_between_contacts(side == 0 ? contacts.left : contacts.right))
+      for (int k = a; k < b; ++k) {
+        const double u = 2.0 * (k - a + 0.5) / (b - a) - 0.5;  // 0 at a quarter, 1 at three
         if (u > 0.0 && u < 1.0)
           clearance[k][side] = kMinToeClearance * 0.5 * (1.0 - std::cos(2.0 * kPi * u));
       }
-    }
   }
   return clearance;
 }

@@ -137,23 +137,13 @@ TEST(GroundFeet, CmuWalksFlatStanceFeetStandOnTheFloor) {
 double lowest_mid_swing(const Motion& m) {
   const FootContacts c = detect_foot_contacts(character(), m);
   double z = 1e9;
-  for (int side = 0; side < 2; ++side) {
-    const std::vector<bool>& down = side == 0 ? c.left : c.right;
-    for (int f = 0; f < m.size();) {
-      if (down[f]) {
-        ++f;
-        continue;
-      }
-      const int a = f;
-      while (f < m.size() && !down[f]) ++f;
-      if (a == 0 || f == m.size()) continue;
-      for (int k = a; k < f; ++k) {
-        const double s = (k - a + 0.5) / (f - a);
+  for (int side = 0; side < 2; ++side)
+    for (const auto& [a, b] : swings_between_contacts(side == 0 ? c.left : c.right))
+      for (int k = a; k < b; ++k) {
+        const double s = (k - a + 0.5) / (b - a);
         if (s >= 0.4 && s <= 0.6)
           z = std::min(z, sole(m.frames[k], side == 0 ? kFootL : kFootR).lowest());
       }
-    }
-  }
   return z;
 }
 
