@@ -100,10 +100,17 @@ void WalkingController::update_feedforward() {
       edit_(ff.next);
     }
   } else {
-    // legacy: the unedited reference around the frame counter, frozen during an extension
+    // legacy: the reference around the frame counter, frozen during an extension; the live
+    // edit applies to it as to the target, so the rates are those of the motion tracked (a
+    // person's knee bend and still arms, not the walk's)
     ff.prev = timeline_frame(frame_ - 1);
     ff.cur = reference_->frame(frame_);
     ff.next = reference_->frame(frame_ + 1);
+    if (edit_) {
+      edit_(ff.prev);
+      edit_(ff.cur);
+      edit_(ff.next);
+    }
   }
   ff.weight.assign(skeleton_.size(), 1.0);
   const int swing = swing_side(step_.type);

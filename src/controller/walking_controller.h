@@ -112,6 +112,10 @@ class WalkingController {
   // An edit applied to every reference frame before the feedback rules (live input replaces the
   // upper body with the person's and bends the knees, docs/design.md §9); empty for none.
   void set_reference_edit(std::function<void(Pose&)> edit) { edit_ = std::move(edit); }
+  // That edit applied to a pose of the reference (a reset starts on the edited pose).
+  void edit_reference(Pose& pose) const {
+    if (edit_) edit_(pose);
+  }
 
   // One 30 Hz frame: the target pose for the next frame interval, in the reference's own frame
   // (only its joint rotations are tracked; the root is unactuated).

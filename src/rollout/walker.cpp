@@ -34,6 +34,9 @@ void Walker::reset(int start_frame, const Vec3* place, double yaw) {
   Pose before = !mends.first_frame_rates ? start
                 : start_frame > 0        ? reference_->frame(start_frame - 1)
                                          : extrapolate_before(start, next, reference_->frame(2));
+  // the reference as the controller tracks it: a reset after a fall in live play starts with
+  // the person's knee bend and upper body, not upright against a lowered reference
+  for (Pose* p : {&start, &next, &before}) controller_.edit_reference(*p);
   if (place) {
     // turn about the start pelvis, then move it horizontally onto `place`
     const Quat turn(Eigen::AngleAxisd(yaw, kUp));

@@ -206,6 +206,33 @@ TEST(FeedforwardMends, ExtensionVelocityMendsTheReferenceVelocityAlone) {
   EXPECT_NEAR(travel.norm() / kDt, v.norm(), 1e-9);
 }
 
+// A live edit (a person's still arm, a knee bend) is fed forward as it is tracked: the rates
+// are the edited motion's, not the walk's arm swing (docs/design.md §9)
+TEST(FeedforwardMends, TheLiveEditIsFedForwardInEveryBranch) {
+  int k = 40;
+  while (walk()->step_at(k).type != StepType::kRightSwing) ++k;
+  k = (walk()->step_at(k).start + walk()->step_at(k).end) / 2;
+  for (bool mended : {false, true}) {
+    ControllerSettings s;
+    s.mends.extension_rates = mended;
+    WalkingController c(character(), walk(), s);
+    c.reset(k);
+    c.update(testing::on_reference(k), baseline_theta());
+    // the walk swings its arms
+    const Feedforward& walked = c.feedforward();
+    EXPECT_GT(rate(walked.prev, walked.cur, walked.next, kUpperArmL).norm(), 0.1) << mended;
+    c.set_reference_edit([](Pose& p) {
+      p.rotations[kUpperArmL] = Quat::Identity();
+      p.root_position.z() -= 0.1;
+    });
+    c.update(testing::on_reference(k + 1), baseline_theta());
+    const Feedforward& ff = c.feedforward();
+    EXPECT_LT(rate(ff.prev, ff.cur, ff.next, kUpperArmL).norm(), 1e-9) << mended;
+    EXPECT_NEAR(ff.cur.root_position.z(), walk()->frame(k + 1).root_position.z() - 0.1, 1e-12)
+        << mended;
+  }
+}
+
 TEST(FeedforwardMends, ExtensionVelocityHasItsName) {
   FeedforwardMends m;
   ASSERT_TRUE(set_mend("extension_velocity", m));

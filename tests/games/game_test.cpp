@@ -19,9 +19,15 @@ namespace {
 
 struct World {
   Skeleton sk = make_character();
+  // the games play the shipped default: its base walk, θ and controller block
   std::shared_ptr<const ReferenceMotion> walk = std::make_shared<const ReferenceMotion>(
-      // the surging base walk: the walk the baseline θ these tests play with was tuned on
-      sk, load_motion_bvh(sk, std::string(KW_DATA_DIR) + "/base_walk_surging.bvh"));
+      sk, load_motion_bvh(sk, test::project_data("base_walk.bvh")));
+  ThetaFile shipped = read_theta_file(test::project_data("theta/default.json"));
+  PlayOptions options() const {
+    PlayOptions o;
+    apply_controller_block(shipped.controller, o.rollout);
+    return o;
+  }
 };
 
 World& world() {
@@ -41,7 +47,8 @@ struct Play {
     std::string warning;
     model = load_model(make_mjcf(world().sk, gm.mjcf), &warning);
     EXPECT_EQ(warning, "");
-    session = std::make_unique<PlaySession>(world().sk, model.get(), world().walk, ThetaSource());
+    session = std::make_unique<PlaySession>(world().sk, model.get(), world().walk,
+                                            ThetaSource(world().shipped.theta), world().options());
     game = std::make_unique<Game>(gm, model.get(), go);
   }
   Simulation& sim() { return session->walker().simulation(); }

@@ -53,6 +53,22 @@ TEST(Walker, StartsWithTheLowestSoleCornerOnTheFloor) {
     EXPECT_NEAR(start_height_of_lowest_sole_point(with_mends(m), dz), 0.0, 1e-9) << dz;
 }
 
+// a reset after a fall in live play starts on the reference as the controller tracks it (the
+// person's knee bend and arms), not upright against a lowered reference
+TEST(Walker, AResetStartsOnTheEditedReference) {
+  World& w = world();
+  const auto ref = raised_walk(0.0);
+  Walker walker(w.sk, w.model.get(), ref);
+  walker.set_reference_edit([](Pose& p) {
+    p.rotations[kUpperArmL] = Quat::Identity();
+    p.root_position.z() -= 0.05;
+  });
+  walker.reset(0);
+  const Pose start = walker.simulation().pose();
+  EXPECT_NEAR(start.root_position.z(), ref->frame(0).root_position.z() - 0.05, 1e-9);
+  EXPECT_LT(start.rotations[kUpperArmL].angularDistance(Quat::Identity()), 1e-6);
+}
+
 TEST(Walker, StartVelocityIsTheSecondOrderRate) {
   World& w = world();
   const auto ref = raised_walk(0.0);
