@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/offline_setup.h"
 #include "core/error.h"
@@ -32,6 +33,8 @@ struct OptimizeArgs {
   std::string theta;                   // θ file: its controller block and, as the start, its gains
   std::optional<double> kt;            // the tracking stiffness θ is optimised under, 1/s²
   std::optional<double> heading_gain;  // the controller's heading gain
+  std::string also;                    // P's neighbours: offsets x,y,z;… (m)
+  bool keep_start = false;             // a start θ that succeeds is kept
 };
 
 GridSettings settings_for(const OptimizeArgs& a) {
@@ -57,6 +60,8 @@ GridSettings settings_for(const OptimizeArgs& a) {
   }
   if (a.kt) s.controller.kt = *a.kt;
   if (a.heading_gain) s.controller.heading_gain = *a.heading_gain;
+  if (!a.also.empty()) s.offsets = parse_offsets(a.also);
+  s.keep_successful_start = a.keep_start;
   return s;
 }
 
@@ -203,6 +208,12 @@ void add_optimize_command(CLI::App& app) {
                   "tracking stiffness Kt the table is optimised under, 1/s² (default 120)");
   cmd->add_option("--heading-gain", args->heading_gain,
                   "the controller's heading gain the table is optimised under (default 0)");
+  cmd->add_option("--also", args->also,
+                  "score θ on P's neighbours too, P + each offset (x,y,z;x,y,z;… m): E is the "
+                  "worst of them, run only for a θ that walks P (default: P alone, the paper's)");
+  cmd->add_flag("--keep-start", args->keep_start,
+                "a stage whose start θ (its neighbours' blend) succeeds keeps it rather than the "
+                "first generation's best sample");
   cmd->callback([args] { run_optimize(*args); });
 }
 

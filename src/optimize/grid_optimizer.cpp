@@ -67,6 +67,13 @@ nlohmann::json to_json(const GridSettings& s) {
   // the baseline's: the settings of a run under the legacy controller read as they always did
   j.update(to_json(s.controller));
   if (s.start_theta != baseline_theta().to_array()) j["start_theta"] = s.start_theta;
+  // written only where set: the paper's settings read as they always did
+  if (!s.offsets.empty()) {
+    nlohmann::json offsets = nlohmann::json::array();
+    for (const ModulationParams& o : s.offsets) offsets.push_back(to_json(o));
+    j["offsets"] = offsets;
+  }
+  if (s.keep_successful_start) j["keep_successful_start"] = true;
   return j;
 }
 
@@ -119,12 +126,12 @@ GenerationReport GridOptimizer::step(GenerationEvaluator& evaluator) {
   const std::vector<Eigen::VectorXd>& xs = cma_->ask();
   std::vector<Theta> batch;
   for (const Eigen::VectorXd& x : xs) batch.push_back(theta_of(x));
-  if (settings_.evaluate_initial_mean && cma_->iteration() == 0)
-    batch.push_back(Theta::from_array(start_theta_));
+  const bool with_start = settings_.evaluate_initial_mean && cma_->iteration() == 0;
+  if (with_start) batch.push_back(Theta::from_array(start_theta_));
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<double> E = evaluator.evaluate(p, batch);
+  long rollouts = 0;  // objective evaluations, the neighbours' included
+  std::vector<double> E = neighbourhood_E(evaluator, p, batch, rollouts);
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (double& e : E) e = finite_E(e);
   cma_->tell(std::vector<double>(E.begin(), E.begin() + static_cast<long>(xs.size())));
   // the stage's best over everything evaluated (the start θ included); first wins ties
   double generation_best = std::numeric_limits<double>::infinity();
@@ -135,9 +142,13 @@ GenerationReport GridOptimizer::step(GenerationEvaluator& evaluator) {
       stage_best_theta_ = batch[i];
     }
   }
-  stage_evaluations_ += static_cast<long>(batch.size());
+  if (settings_.keep_successful_start && with_start && E.back() < settings_.success_E) {
+    stage_best_E_ = E.back();  // the start θ, evaluated last with the first generation
+    stage_best_theta_ = batch.back();
+  }
+  stage_evaluations_ += rollouts;
   stage_seconds_ += dt;
-  evaluations_ += static_cast<long>(batch.size());
+  evaluations_ += rollouts;
   seconds_ += dt;
   ++generations_;
 
@@ -150,7 +161,7 @@ GenerationReport GridOptimizer::step(GenerationEvaluator& evaluator) {
   r.iteration = cma_->iteration();
   r.generation_best_E = generation_best;
   r.best_E = stage_best_E_;
-  r.evaluations = static_cast<int>(batch.size());
+  r.evaluations = static_cast<int>(rollouts);
   r.seconds = dt;
   const bool hopeless = settings_.give_up_iterations > 0 && stage_best_E_ > settings_.failure_E &&
                         cma_->iteration() >= settings_.give_up_iterations;
@@ -161,6 +172,29 @@ GenerationReport GridOptimizer::step(GenerationEvaluator& evaluator) {
     r.point_finished = stage_ == 0;
   }
   return r;
+}
+
+std::vector<double> GridOptimizer::neighbourhood_E(GenerationEvaluator& evaluator,
+                                                   const ModulationParams& p,
+                                                   const std::vector<Theta>& batch,
+                                                   long& rollouts) const {
+  std::vector<double> E = evaluator.evaluate(p, batch);
+  rollouts = static_cast<long>(batch.size());
+  for (double& e : E) e = finite_E(e);
+  // the candidates that walk P, on each neighbour: E is the worst reference's
+  std::vector<int> walking;
+  for (int i = 0; i < static_cast<int>(E.size()); ++i)
+    if (E[i] <= settings_.failure_E) walking.push_back(i);
+  if (walking.empty()) return E;
+  std::vector<Theta> survivors;
+  for (int i : walking) survivors.push_back(batch[i]);
+  for (const ModulationParams& o : settings_.offsets) {
+    const std::vector<double> e = evaluator.evaluate({p.x + o.x, p.y + o.y, p.z + o.z}, survivors);
+    rollouts += static_cast<long>(survivors.size());
+    for (size_t k = 0; k < walking.size(); ++k)
+      E[walking[k]] = std::max(E[walking[k]], finite_E(e[k]));
+  }
+  return E;
 }
 
 void GridOptimizer::finish_stage() {

@@ -55,6 +55,14 @@ struct GridSettings {
   // where CMA-ES starts a point that has no successful neighbour yet (the first one): the
   // baseline θ, or the θ file's gains (kw optimize --theta)
   std::array<double, Theta::kSize> start_theta = baseline_theta().to_array();
+  // not in the paper (docs/optimization.md, "A stable gait at every point"): θ is scored on the
+  // references at P + each offset as well, E the worst of them, so a θ* walks its neighbourhood
+  // and not one trajectory; a candidate that falls at P is not run on them (its E is already a
+  // failure). Empty: the paper's E at P alone.
+  std::vector<ModulationParams> offsets;
+  // not in the paper: a stage whose start θ (the k1 neighbours' blend, or start_theta) already
+  // succeeds keeps it, rather than the generation's best sample by a few points of tracking
+  bool keep_successful_start = false;
 };
 
 // The paper's set-up: 45 points, 10 s halves, λ = 24, 200 iterations, E < 2000 / > 3000.
@@ -115,6 +123,10 @@ class GridOptimizer {
  private:
   void start_stage();
   void finish_stage();
+  // E of each candidate: at P, and the worst over P's neighbours for those that walk P;
+  // `rollouts` counts the objective evaluations it ran
+  std::vector<double> neighbourhood_E(GenerationEvaluator& evaluator, const ModulationParams& p,
+                                      const std::vector<Theta>& batch, long& rollouts) const;
   ModulationParams current_p() const;
 
   GridSettings settings_;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -170,6 +171,67 @@ TEST(GridOptimizer, StagesStartAtTheKNearestMean) {
     }
   }
   EXPECT_EQ(e.batches[0].candidates.back().to_array(), baseline_theta().to_array());
+}
+
+// Scored over P's neighbours (GridSettings::offsets): only the candidates that walk P are run on
+// them, and a point's E is the worst of its references for its θ.
+TEST(GridOptimizer, NeighboursRunOnlyForWhatWalksPAndTheWorstCounts) {
+  GridSettings s = test_settings();
+  s.offsets = {{0.0, 0.0, 0.02}, {0.0, -0.02, 0.0}};
+  SyntheticEvaluator e;
+  GridOptimizer g(s, test_identity());
+  const ParamTable t = run_all(g, e);
+  int neighbour_batches = 0;
+  for (size_t b = 0; b < e.batches.size(); ++b) {
+    const SyntheticEvaluator::Batch& at_p = e.batches[b];
+    SyntheticEvaluator fresh;
+    const std::vector<double> E = fresh.evaluate(at_p.p, at_p.candidates);
+    const long walking = std::count_if(E.begin(), E.end(), [](double x) { return x <= 3000.0; });
+    if (walking == 0) continue;
+    // the next two batches are the neighbours', with the walkers alone
+    ASSERT_LT(b + 2, e.batches.size());
+    for (int k = 1; k <= 2; ++k) {
+      EXPECT_EQ(static_cast<long>(e.batches[b + k].candidates.size()), walking);
+      EXPECT_NEAR((e.batches[b + k].p.vec() - at_p.p.vec()).norm(), 0.02, 1e-12);
+    }
+    b += 2;
+    ++neighbour_batches;
+  }
+  EXPECT_GT(neighbour_batches, 0);
+  SyntheticEvaluator fresh;
+  for (const TablePoint& p : t.points) {
+    double worst = fresh.evaluate(p.effective_P, {p.theta})[0];
+    for (const ModulationParams& o : s.offsets)
+      worst = std::max(worst, fresh.evaluate({p.effective_P.x + o.x, p.effective_P.y + o.y,
+                                              p.effective_P.z + o.z},
+                                             {p.theta})[0]);
+    EXPECT_DOUBLE_EQ(p.E, worst);
+  }
+  EXPECT_EQ(to_json(s)["offsets"].size(), 2u);
+  EXPECT_FALSE(to_json(test_settings()).contains("offsets"));
+}
+
+// keep_successful_start: a stage whose start θ succeeds keeps it; here the baseline walks
+// everywhere within reach, so every point keeps it, where the paper's rule takes a sample.
+TEST(GridOptimizer, AStartThatSucceedsIsKept) {
+  GridSettings s = test_settings();
+  s.success_E = 2000.0;
+  s.keep_successful_start = true;
+  SyntheticEvaluator e;
+  GridOptimizer g(s, test_identity());
+  // the baseline in the gains' box [0, 3]
+  std::array<double, Theta::kSize> start = baseline_theta().to_array();
+  for (double& v : start) v = std::clamp(v, s.theta_lower, s.theta_upper);
+  for (const TablePoint& p : run_all(g, e).points) {
+    // the k1 neighbours' mean of equal θ: equal but for rounding
+    for (int i = 0; i < Theta::kSize; ++i)
+      EXPECT_NEAR(p.theta.to_array()[i], start[i], 1e-12) << p.grid_index;
+    EXPECT_TRUE(p.success);
+  }
+  s.keep_successful_start = false;
+  SyntheticEvaluator e2;
+  GridOptimizer paper(s, test_identity());
+  EXPECT_NE(run_all(paper, e2).points[0].theta.to_array(), start);
 }
 
 // Under a θ file's controller (kw optimize --theta): the first point starts at the file's gains,
