@@ -269,6 +269,19 @@ void Game::objects(const Simulation& sim, std::vector<GameObjectState>& out) con
     if (pool_.in_play(i)) add(pool_.slot(i).kind, pool_.geom(i));
 }
 
+std::vector<std::string> Game::notes() const {
+  if (kind() != GameKind::kBoxes || score_.shots > 0 || score_.spawned == 0) return {};
+  bool hand_states = false;
+  for (const HandTrigger& t : triggers_) hand_states |= t.uses_hand_state();
+  return {
+      hand_states
+          ? "no shot was fired: the input tracks the hands but never closed one "
+            "(Kinect hand state 'closed') nor sent a fire key, so no box could be stopped"
+          : "no shot was fired: the input has no hand states and never pointed a gun "
+            "(an arm held straight out: src/games/trigger.h) nor sent a fire key, so no box could "
+            "be stopped"};
+}
+
 std::vector<std::pair<std::string, double>> score_fields(GameKind game, const GameScore& s) {
   std::vector<std::pair<std::string, double>> out = {{"spawned", s.spawned}};
   if (game == GameKind::kStones)

@@ -104,6 +104,9 @@ class Game {
   void fire(Side hand);
 
   const GameScore& score() const { return score_; }
+  // what the score alone would not say: a boxes game in which no gun was ever fired, and why
+  // (the input's hands never closed, or it has no hand states and never pointed)
+  std::vector<std::string> notes() const;
   GameKind kind() const { return game_.game; }
   const ObjectPool& pool() const { return pool_; }
   // the objects in play and the held ones, for viewers (refills `out`)

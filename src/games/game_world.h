@@ -30,6 +30,7 @@ class GameRules : public PlayRules {
   std::vector<StateObject> objects(const Simulation& sim) const override {
     return state_objects(game_, sim);
   }
+  std::vector<std::string> notes() const override { return game_.notes(); }
 
   Game& game() { return game_; }
   const Game& game() const { return game_; }

@@ -56,6 +56,7 @@ void add_game_score(const PlayRules& rules, json& out) {
       out[name] = value;
     else if (name != "seconds" && name != "falls")
       out[name] = static_cast<long>(value);
+  if (const std::vector<std::string> notes = rules.notes(); !notes.empty()) out["notes"] = notes;
 }
 
 json viewer_json(const PlayLoopStats& s, const NetCounters& c) {

@@ -32,6 +32,8 @@ class PlayRules {
   virtual std::string name() const = 0;
   virtual std::vector<std::pair<std::string, double>> score() const = 0;
   virtual std::vector<StateObject> objects(const Simulation& sim) const = 0;
+  // what the score alone would not say (a boxes game without a shot), for the result's "notes"
+  virtual std::vector<std::string> notes() const { return {}; }
 };
 
 struct PlayWorld {

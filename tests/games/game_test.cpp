@@ -1,5 +1,6 @@
 #include "games/game.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -201,6 +202,18 @@ TEST(Game, ABulletChangesABoxsVelocityAlongItsPath) {
   EXPECT_GT(dir.x(), 0.7);
   EXPECT_GT(shot.dot(dir), 0.5);
   EXPECT_LT(std::abs(horizontal(still).norm()), 0.05);
+}
+
+// a boxes game whose player never closes a hand says so in its notes, not by a silent zero
+TEST(Game, ABoxesGameWithoutAShotSaysWhy) {
+  Play p(GameKind::kBoxes);
+  const std::vector<PersonFrame> frames = open_hand_player(4.0);
+  for (const PersonFrame& f : frames) p.tick(&f);
+  ASSERT_GT(p.game->score().spawned, 0);
+  ASSERT_EQ(p.game->notes().size(), 1u);
+  EXPECT_THAT(p.game->notes()[0], ::testing::HasSubstr("never closed"));
+  EXPECT_TRUE(p.game->shoot(p.sim(), Side::kRight));
+  EXPECT_TRUE(p.game->notes().empty());
 }
 
 TEST(HandTrigger, FiresOncePerClosing) {
