@@ -1,13 +1,15 @@
-// kinectwalker compare --params TABLE [--json] [--threads N] [--test-set full|quick]
-//                      [--half-seconds S] [--reference FILE]
+// kinectwalker compare [--params TABLE] [--json] [--threads N] [--test-set full|quick]
+//                      [--half-seconds S] [--reference FILE] [--baseline-theta FILE|legacy]
 // The comparison of Lee & Kwon 2017 §7: over a test set of P, including points between the grid
 // points, the parameterised controller (θ blended from the table, params/idw.h) against the
-// baseline θ, each on the 20 s evaluation of the reference modulated by P. Per controller: the
-// success rate (the whole evaluation without a fall), the mean walked time and the mean E.
+// baseline θ (the default θ file unless named), each on the 20 s evaluation of the reference
+// modulated by P. Per controller: the success rate (the whole evaluation without a fall), the
+// mean walked time and the mean E.
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
+#include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/offline_setup.h"
 #include "character/character.h"
@@ -26,8 +28,15 @@ struct CompareArgs {
   std::string test_set = "full";  // full: 5×5×9 + the paper's two examples; quick: 2×2×3 + 2
   double half_seconds = 10.0;     // the evaluation's halves (10 s: the paper's 20 s)
   std::string reference;          // base walk; empty: the shipped one
-  std::string baseline_theta;     // θ file for the baseline side; empty: the baseline θ
+  std::string baseline_theta;     // θ file for the baseline side; empty: the default θ file
 };
+
+// the baseline side's θ file: the default's unless named; "legacy": the hand-tuned baseline θ
+// under the legacy controller (an empty file)
+ThetaFile baseline_theta_file(const std::string& name) {
+  if (name == "legacy") return {};
+  return read_theta_file(name.empty() ? default_theta_path() : name);
+}
 
 // n values evenly spaced over [lo, hi], both ends included
 std::vector<double> spaced(double lo, double hi, int n) {
@@ -93,7 +102,7 @@ struct Sides {
 Sides read_sides(const ObjectiveProblem& problem, ParamTable table, const CompareArgs& a) {
   Sides s{std::move(table), {}, problem.objective, problem.objective};
   apply_controller_block(s.table.controller, s.table_objective.rollout);
-  if (!a.baseline_theta.empty()) s.baseline_file = read_theta_file(a.baseline_theta);
+  s.baseline_file = baseline_theta_file(a.baseline_theta);
   apply_controller_block(s.baseline_file.controller, s.baseline_objective.rollout);
   return s;
 }
@@ -150,8 +159,10 @@ nlohmann::json comparison_json(const CompareArgs& a, const Sides& sides,
     per_point.push_back({{"P", {set[i].x, set[i].y, set[i].z}},
                          {"baseline", outcome_json(o.baseline[i])},
                          {"parameterized", outcome_json(o.parameterized[i])}});
-  return {{"params", a.params},
-          {"baseline", a.baseline_theta.empty() ? "baseline θ" : a.baseline_theta},
+  return {{"params", a.params.empty() ? default_param_table_path() : a.params},
+          {"baseline", a.baseline_theta == "legacy" ? "baseline θ"
+                       : a.baseline_theta.empty()   ? default_theta_path()
+                                                    : a.baseline_theta},
           {"parameterized_controller", to_json(controller_block_of(sides.table_objective.rollout))},
           {"baseline_controller", to_json(controller_block_of(sides.baseline_objective.rollout))},
           {"test_set", a.test_set},
@@ -168,7 +179,8 @@ nlohmann::json comparison_json(const CompareArgs& a, const Sides& sides,
 
 void run_compare(const CompareArgs& a) {
   if (!(a.half_seconds > 0)) throw InputError("--half-seconds", 0, "must be positive");
-  ParamTable table = read_param_table_for(a.params, make_character());
+  ParamTable table = read_param_table_for(a.params.empty() ? default_param_table_path() : a.params,
+                                          make_character());
   // the test set's references are modulations of the walk the table was optimised on
   const GridWorld world = make_table_grid_world(table, a.reference, a.half_seconds);
   const Sides sides = read_sides(world.problem, std::move(table), a);
@@ -185,7 +197,9 @@ void add_compare_command(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   auto* cmd =
       app.add_subcommand("compare", "parameterised controller vs baseline over a test set of P");
-  cmd->add_option("--params", args->params, "parameter table (kw optimize)")->required();
+  cmd->add_option(
+      "--params", args->params,
+      "parameter table (kw optimize; default: the shipped " + default_param_table_path() + ")");
   cmd->add_flag("--json", args->json, "print only the JSON result line");
   cmd->add_option("--threads", args->threads, "evaluation threads (default: all cores)");
   cmd->add_option("--test-set", args->test_set,
@@ -193,8 +207,10 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--half-seconds", args->half_seconds,
                   "seconds per half of the evaluation (default 10: the 20 s evaluation)");
   cmd->add_option("--reference", args->reference, "base walk, BVH (default data/base_walk.bvh)");
-  cmd->add_option("--baseline-theta", args->baseline_theta,
-                  "θ file for the baseline side, with its controller (default: the baseline θ)");
+  cmd->add_option(
+      "--baseline-theta", args->baseline_theta,
+      "θ file for the baseline side, with its controller (default: " + default_theta_path() +
+          "; legacy: the hand-tuned baseline θ under the legacy controller)");
   cmd->callback([args] { run_compare(*args); });
 }
 

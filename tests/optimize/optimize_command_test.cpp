@@ -164,7 +164,9 @@ TEST(OptimizeCommand, TableRecordsTheControllerItWasOptimisedUnder) {
   ASSERT_EQ(compare.status, 0) << compare.output;
   nlohmann::json c = nlohmann::json::parse(compare.output.substr(compare.output.find('{')));
   EXPECT_EQ(c["parameterized_controller"]["kt"], 300.0);
-  EXPECT_EQ(c["baseline_controller"]["kt"], 120.0);  // the baseline θ under its own controller
+  // the baseline side: the default θ file under its own controller
+  EXPECT_THAT(c["baseline"].get<std::string>(), HasSubstr("theta/default.json"));
+  EXPECT_EQ(c["baseline_controller"]["kt"], 400.0);
   // the run's checkpoint does not resume under the default controller
   const CommandRun other = run(optimize_args(dir, 2) + " --resume");
   EXPECT_NE(other.status, 0);
