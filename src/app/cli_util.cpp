@@ -39,7 +39,7 @@ std::string surging_base_walk_path() {
 }
 
 std::string default_param_table_path() {
-  return std::string(KW_DATA_DIR) + "/params/paper_grid_robust.json";
+  return std::string(KW_DATA_DIR) + "/params/paper_grid_default.json";
 }
 
 std::string default_theta_path() {

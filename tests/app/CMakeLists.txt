@@ -18,10 +18,10 @@ set_tests_properties(cli.play_json PROPERTIES PASS_REGULAR_EXPRESSION
 # default table's P = 0 θ falls twice in it, docs/live.md); a bad part refused
 add_test(NAME cli.play_copy_none COMMAND kinectwalker play --input ${PROJECT_SOURCE_DIR}/data/performances/mixed.csv --copy none --theta ${PROJECT_SOURCE_DIR}/data/theta/default.json --fast --json)
 set_tests_properties(cli.play_copy_none PROPERTIES PASS_REGULAR_EXPRESSION "\"copy\":\"none\".*\"falls\":0,")
-# a table walks on the base walk it was optimised on (the shipped tables: the surging walk); a θ
-# file on the shipped base walk
+# a table walks on the base walk it was optimised on (the older shipped tables: the surging walk);
+# a θ file on the shipped base walk
 add_test(NAME cli.play_table_walks_its_own_base_walk COMMAND kinectwalker play --input routine:wave
-         --seconds 1 --fast --json)
+         --seconds 1 --fast --json --params ${PROJECT_SOURCE_DIR}/data/params/paper_grid_robust.json)
 set_tests_properties(cli.play_table_walks_its_own_base_walk PROPERTIES PASS_REGULAR_EXPRESSION
   "\"controller\":\"parameterized\".*\"reference\":\"[^\"]*data/base_walk_surging\.bvh\"")
 add_test(NAME cli.play_theta_walks_the_base_walk COMMAND kinectwalker play --input routine:wave
@@ -134,13 +134,13 @@ set_tests_properties(cli.play_serves_states PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.demo_prints_the_viewer_url
          COMMAND kinectwalker demo --fast --seconds 2 --serve 127.0.0.1:0)
 set_tests_properties(cli.demo_prints_the_viewer_url PROPERTIES PASS_REGULAR_EXPRESSION
-  "base walk .*from [^)]*data/params/paper_grid_robust\\.json\\).*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
+  "base walk .*from [^)]*data/params/paper_grid_default\\.json\\).*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
 # play without a θ source plays the shipped table (the one demo plays) and says so on stderr and
 # in its JSON; --baseline opts out, and then no table is named
 add_test(NAME cli.play_defaults_to_the_shipped_table
          COMMAND kinectwalker play --input routine:wave --seconds 1 --fast --json)
 set_tests_properties(cli.play_defaults_to_the_shipped_table PROPERTIES PASS_REGULAR_EXPRESSION
-  "controller: table [^\n]*data/params/paper_grid_robust\\.json \\(45 of 45 points successful\\).*\"controller\":\"parameterized\".*\"table\":\"[^\"]*data/params/paper_grid_robust\\.json\"")
+  "controller: table [^\n]*data/params/paper_grid_default\\.json \\(45 of 45 points successful\\).*\"controller\":\"parameterized\".*\"table\":\"[^\"]*data/params/paper_grid_default\\.json\"")
 add_test(NAME cli.play_baseline_opts_out_of_the_table
          COMMAND kinectwalker play --input routine:wave --seconds 1 --fast --json --baseline)
 set_tests_properties(cli.play_baseline_opts_out_of_the_table PROPERTIES
