@@ -91,9 +91,13 @@ int send_static_file(mg_connection* conn, const StaticLookup& lookup, bool head_
     mg_send_http_error(conn, 404, "%s", "Not found");
     return 404;
   }
+  // cross-origin isolated (every file is served from here): the webcam page's TF.js then runs
+  // its WebAssembly on several threads (SharedArrayBuffer), docs/live.md
   mg_printf(conn,
             "HTTP/1.1 200 OK\r\nContent-Type: %s\r\nContent-Length: %lld\r\n"
             "X-Content-Type-Options: nosniff\r\nCache-Control: no-cache\r\n"
+            "Cross-Origin-Opener-Policy: same-origin\r\n"
+            "Cross-Origin-Embedder-Policy: require-corp\r\n"
             "Connection: close\r\n\r\n",
             mg_get_builtin_mime_type(lookup.path.c_str()), static_cast<long long>(info.st_size));
   if (!head_only) {

@@ -258,7 +258,7 @@ function armAngleDeg(state, index) {
 
 async function webcamChecks() {
   if (!fs.existsSync(VIDEO)) { check(false, `the test video ${VIDEO} is missing`); return; }
-  const server = await startServer(['--input', 'ws', '--serve', '127.0.0.1:0', '--seconds', '90']);
+  const server = await startServer(['--input', 'ws', '--serve', '127.0.0.1:0', '--seconds', '240']);
   const context = await launch(['--use-fake-device-for-media-stream', '--use-fake-ui-for-media-stream',
     `--use-file-for-fake-video-capture=${VIDEO}`]);
   const viewer = await context.newPage();
@@ -284,7 +284,8 @@ async function webcamChecks() {
     .catch(() => null);
   const w = await page.evaluate(() => window.kwWebcam.stats);
   check(w.sent >= 30, `webcam page: ${w.frames} camera frames, ${w.poses} with a pose, ${w.sent} pose messages sent ` +
-    `in ${((Date.now() - t0) / 1000).toFixed(1)} s; ${w.msPerFrame.toFixed(0)} ms per frame (${w.backend})`);
+    `in ${((Date.now() - t0) / 1000).toFixed(1)} s; ${w.msPerFrame.toFixed(0)} ms per frame, ` +
+    `${(1000 / w.msPerFrame).toFixed(1)} poses/s (BlazePose ${w.model} at ${w.input} px, ${w.backend})`);
   // the server takes them: calibrated, then the person's arms on the biped
   const copying = await until('the biped copying', () => viewer.evaluate(() => {
     const s = window.kwViewer.stats.last;
@@ -302,6 +303,38 @@ async function webcamChecks() {
   }
   check(largest > 45, `the biped's right arm follows the video: ${walkingMean.toFixed(0)} deg from the chest ` +
     `while walking, up to ${largest.toFixed(0)} deg away from that while copying`);
+  // the page's own choice of model after its first frames (the lite one where the full one runs
+  // under 15 poses/s)
+  const chosen = await until('the model chosen', () => page.evaluate(() =>
+    window.kwWebcam.stats.frames >= 60 && window.kwWebcam.stats), 30000).catch(() => null);
+  check(chosen !== null, `webcam page, its model chosen: BlazePose ${chosen ? chosen.model : '?'}, ` +
+    `${chosen ? (1000 / chosen.msPerFrame).toFixed(1) : '?'} poses/s over its last frames`);
+  await page.close();
+  // what the lighter settings cost: their joint angles against the full model's at the camera's
+  // own size on the same frames, and the rate of that full setting
+  const settings = async (query, done) => {
+    const p = await context.newPage();
+    watchConsole(p, errors);
+    await p.goto(`${server.url}webcam.html?${query}`);
+    const st = await until(query, () => p.evaluate(done), 90000).catch(() => null);
+    await p.close();
+    return st;
+  };
+  for (const query of ['model=lite&compare=full']) {
+    const st = await settings(query, () =>
+      (window.kwWebcam.stats.quality?.frames ?? 0) >= 40 && window.kwWebcam.stats);
+    const q = st && st.quality;
+    const joints = q ? Object.entries(q.perJoint).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', ') : '';
+    check(q !== null, `BlazePose ${st ? st.model : '?'} at ${st ? st.input : '?'} px against full at the camera's size on ` +
+      `the same ${q ? q.frames : 0} frames: joint angles ${q ? q.meanDeg.toFixed(1) : '?'} deg apart on ` +
+      `average (${joints})`);
+  }
+  for (const query of ['model=full', 'model=lite', 'model=full&threads=0', 'model=lite&threads=0']) {
+    const f = await settings(query, () => window.kwWebcam.stats.frames >= 30 &&
+      window.kwWebcam.stats.msPerFrame > 0 && window.kwWebcam.stats);
+    check(f !== null, `BlazePose ${f ? f.model : '?'}: ${f ? f.msPerFrame.toFixed(0) : '?'} ms per frame, ` +
+      `${f ? (1000 / f.msPerFrame).toFixed(1) : '?'} poses/s (${f ? f.backend : ''})`);
+  }
   const pageErrors = errors.filter((e) => !/WebSocket connection .* failed/.test(e));
   check(pageErrors.length === 0, `webcam page: no console errors (${pageErrors.slice(0, 3).join(' | ')})`);
   await close(context);
