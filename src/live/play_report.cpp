@@ -17,6 +17,8 @@ json session_json(const PlaySession& session) {
   out["frames"] = s.frames;
   out["seconds"] = s.frames / kPoseRateHz;
   out["falls"] = s.falls;
+  out["fall_times_s"] = s.fall_times_s;
+  if (!s.first_fall_reason.empty()) out["first_fall_reason"] = s.first_fall_reason;
   out["calibrated"] = session.calibrated();
   if (session.calibration()) {
     out["calibration"] = {{"tilt_deg", session.calibration()->tilt_deg},

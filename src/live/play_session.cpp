@@ -122,6 +122,9 @@ void PlaySession::tick(const PersonFrame* input, const std::function<void()>& mi
                       std::max(stats_.p_abs_max.z, std::abs(p_.z))};
   if (f.fell) {
     ++stats_.falls;
+    if (stats_.fall_times_s.size() < PlayStats::kMaxFallTimes)
+      stats_.fall_times_s.push_back(stats_.frames / walk_->fps());
+    if (stats_.first_fall_reason.empty()) stats_.first_fall_reason = f.fall_reason;
     reset_at_fall();
   }
 }

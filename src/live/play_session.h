@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "live/theta_source.h"
@@ -40,6 +41,10 @@ struct PlayStats {
   long tracking_lost_frames = 0;  // input frames whose upper body was not tracked
   long calibration_frames = 0;    // frames spent calibrating (the walk runs unedited)
   long falls = 0;
+  // when they came, s of play (the first kMaxFallTimes: hours of play keep a bounded memory)
+  static constexpr size_t kMaxFallTimes = 100;
+  std::vector<double> fall_times_s;
+  std::string first_fall_reason;
   double upper_body_error_deg_sum = 0.0;  // over frames with a person mapped
   double pelvis_offset_error_m_sum = 0.0;
   long compared_frames = 0;

@@ -144,6 +144,11 @@ TEST(PlaySession, AFallResetsTheBipedUprightAndPlayGoesOn) {
   for (int i = 0; i < 90; ++i) s.tick(nullptr);
   EXPECT_GE(s.stats().falls, 1);
   EXPECT_GT(s.walker().simulation().root_position().z(), 0.7);  // up again
+  // when and why, for the result
+  ASSERT_EQ(s.stats().fall_times_s.size(), static_cast<size_t>(s.stats().falls));
+  EXPECT_GT(s.stats().fall_times_s[0], 0.0);
+  EXPECT_LE(s.stats().fall_times_s[0], 3.0);
+  EXPECT_FALSE(s.stats().first_fall_reason.empty());
 }
 
 }  // namespace
