@@ -108,10 +108,15 @@ nlohmann::json summary(const ParamTable& t, const std::string& out, double wall_
                        int ranks) {
   int successes = 0, initial = 0;
   long evaluations = 0;
+  double seconds = 0.0, failed_s = 0.0;  // evaluation time, and the failed stages' share of it
   for (const TablePoint& p : t.points) {
     successes += p.success;
     initial += p.success && p.stage == 0;
     evaluations += p.evaluations;
+    for (const PointAttempt& a : p.attempts) {
+      seconds += a.seconds;
+      if (!a.success) failed_s += a.seconds;
+    }
   }
   return {{"table", out},
           {"grid", t.grid.name},
@@ -121,6 +126,8 @@ nlohmann::json summary(const ParamTable& t, const std::string& out, double wall_
           {"evaluations", evaluations},
           {"wall_s", wall_s},
           {"evaluations_per_s", wall_s > 0 ? evaluations / wall_s : 0.0},
+          {"failed_stages_s", failed_s},
+          {"failed_stages_share", seconds > 0 ? failed_s / seconds : 0.0},
           {"threads", threads},
           {"ranks", ranks}};
 }

@@ -90,6 +90,7 @@ TEST(OptimizeCommand, SmokeGridWritesAValidTable) {
   EXPECT_EQ(t.settings["seed"], 7);
   // the final JSON line
   EXPECT_THAT(r.output, HasSubstr("\"points\":3"));
+  EXPECT_THAT(r.output, HasSubstr("\"failed_stages_share\":"));
   // the table drives `walk --params` (θ blended for --P) and `compare`
   const std::string table = (dir / "table.json").string();
   const CommandRun walk =
