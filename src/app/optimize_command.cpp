@@ -35,6 +35,7 @@ struct OptimizeArgs {
   std::optional<double> heading_gain;  // the controller's heading gain
   std::string also;                    // P's neighbours: offsets x,y,z;… (m)
   bool keep_start = false;             // a start θ that succeeds is kept
+  std::optional<double> half_seconds;  // the evaluation's halves, s (the paper's 10)
 };
 
 GridSettings settings_for(const OptimizeArgs& a) {
@@ -62,6 +63,11 @@ GridSettings settings_for(const OptimizeArgs& a) {
   if (a.heading_gain) s.controller.heading_gain = *a.heading_gain;
   if (!a.also.empty()) s.offsets = parse_offsets(a.also);
   s.keep_successful_start = a.keep_start;
+  if (a.half_seconds) {
+    if (!(*a.half_seconds > 0 && *a.half_seconds <= 600))
+      throw InputError("--half-seconds", 0, "need 0 < seconds <= 600");
+    s.half_seconds = *a.half_seconds;
+  }
   return s;
 }
 
@@ -218,6 +224,9 @@ void add_optimize_command(CLI::App& app) {
   cmd->add_option("--also", args->also,
                   "score θ on P's neighbours too, P + each offset (x,y,z;x,y,z;… m): E is the "
                   "worst of them, run only for a θ that walks P (default: P alone, the paper's)");
+  cmd->add_option("--half-seconds", args->half_seconds,
+                  "seconds per half of the evaluation (default: the grid's, 10 for paper: the 20 s "
+                  "evaluation); longer halves score what a long walk accumulates");
   cmd->add_flag("--keep-start", args->keep_start,
                 "a stage whose start θ (its neighbours' blend) succeeds keeps it rather than the "
                 "first generation's best sample");

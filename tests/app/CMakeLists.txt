@@ -278,3 +278,9 @@ set_tests_properties(cli.walk_early_coronal_placement PROPERTIES PASS_REGULAR_EX
 add_test(NAME cli.walk_swing_lift_airborne COMMAND kinectwalker walk --seconds 0.5 --json --swing-lift-airborne)
 set_tests_properties(cli.walk_swing_lift_airborne PROPERTIES PASS_REGULAR_EXPRESSION
   "\"kt\":400\\.0,\"swing_lift_airborne\":true}")
+# kw optimize --half-seconds: checked before any work
+add_test(NAME cli.optimize_bad_half_seconds_is_refused
+         COMMAND kinectwalker-offline optimize --grid smoke --half-seconds -1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/never.json)
+set_tests_properties(cli.optimize_bad_half_seconds_is_refused PROPERTIES PASS_REGULAR_EXPRESSION
+  "--half-seconds.*need 0 < seconds <= 600")
