@@ -26,7 +26,7 @@ void add_demo_command(CLI::App& app) {
   play->print_url = true;
   auto no_viewer = std::make_shared<bool>(false);
   cmd->add_flag("--baseline", play->baseline,
-                "the baseline θ instead of the shipped parameter table");
+                "the bare θ (the default θ file) instead of the shipped parameter table");
   cmd->add_option("--serve", play->serve, "where the viewer listens, HOST:PORT (port 0: any free)");
   cmd->add_flag("--fast", play->fast, "play as fast as possible instead of in real time");
   cmd->add_flag("--loop", play->loop, "play the routine over and over (until Ctrl-C)");

@@ -61,7 +61,10 @@ std::string describe_controller(const PlayArgs& a, const ParamTable* table) {
     return "table " + a.params + " (" + std::to_string(successful) + " of " +
            std::to_string(table->points.size()) + " points successful)";
   }
-  return a.theta.empty() ? "baseline θ" : "θ file " + a.theta;
+  if (!a.theta.empty()) return "θ file " + a.theta;
+  return std::filesystem::exists(default_theta_path()) ? "baseline: the default θ file " +
+                                                             default_theta_path()
+                                                       : "baseline θ";
 }
 
 // the viewer and the pose WebSocket, if asked for (always for live input)
@@ -117,6 +120,12 @@ void print_result(const PlayArgs& a, const PlayController& c, const PlayLoop& lo
 
 PlayController make_play_controller(const PlayArgs& a, const Skeleton& skeleton) {
   PlayController c;
+  if (a.baseline && std::filesystem::exists(default_theta_path())) {
+    // the bare θ: the default θ file's gains and controller for every P, without the table
+    const ThetaFile file = read_theta_file(default_theta_path());
+    c.theta = ThetaSource(file.theta);
+    apply_controller_block(file.controller, c.options.rollout);
+  }
   if (!a.theta.empty()) {
     // the θ with the controller settings it was tuned under
     const ThetaFile file = read_theta_file(a.theta);
@@ -202,7 +211,9 @@ void add_play_command(CLI::App& app) {
                       default_param_table_path() + ")");
   cmd->add_option("--theta", a->theta,
                   "one θ for every P (a kw tune output or the ten named gains, JSON)");
-  cmd->add_flag("--baseline", a->baseline, "the baseline θ for every P instead of the table");
+  cmd->add_flag("--baseline", a->baseline,
+                "the bare θ for every P instead of the table: the default θ file (" +
+                    default_theta_path() + ") with its controller");
   cmd->add_option("--reference", a->reference,
                   "the walk to walk, BVH (default: a table's own base walk, else "
                   "data/base_walk.bvh)");

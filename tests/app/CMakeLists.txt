@@ -136,7 +136,8 @@ add_test(NAME cli.demo_prints_the_viewer_url
 set_tests_properties(cli.demo_prints_the_viewer_url PROPERTIES PASS_REGULAR_EXPRESSION
   "base walk .*from [^)]*data/params/paper_grid_default\\.json\\).*viewer: http://127\\.0\\.0\\.1:[0-9]+/ .*\"frames\":60")
 # play without a θ source plays the shipped table (the one demo plays) and says so on stderr and
-# in its JSON; --baseline opts out, and then no table is named
+# in its JSON; --baseline opts out (the bare default θ with its controller), and then no table is
+# named
 add_test(NAME cli.play_defaults_to_the_shipped_table
          COMMAND kinectwalker play --input routine:wave --seconds 1 --fast --json)
 set_tests_properties(cli.play_defaults_to_the_shipped_table PROPERTIES PASS_REGULAR_EXPRESSION
@@ -144,7 +145,7 @@ set_tests_properties(cli.play_defaults_to_the_shipped_table PROPERTIES PASS_REGU
 add_test(NAME cli.play_baseline_opts_out_of_the_table
          COMMAND kinectwalker play --input routine:wave --seconds 1 --fast --json --baseline)
 set_tests_properties(cli.play_baseline_opts_out_of_the_table PROPERTIES
-  PASS_REGULAR_EXPRESSION "controller: baseline .*\"controller\":\"baseline\""
+  PASS_REGULAR_EXPRESSION "controller: baseline: the default θ file [^\n]*data/theta/default\.json.*\"controller\":\"baseline\".*\"kt\":400\.0"
   FAIL_REGULAR_EXPRESSION "\"table\":")
 add_test(NAME cli.unknown_routine_is_an_error COMMAND kinectwalker play --input routine:nope)
 set_tests_properties(cli.unknown_routine_is_an_error PROPERTIES WILL_FAIL TRUE)
