@@ -62,9 +62,9 @@ std::string describe_controller(const PlayArgs& a, const ParamTable* table) {
            std::to_string(table->points.size()) + " points successful)";
   }
   if (!a.theta.empty()) return "θ file " + a.theta;
-  return std::filesystem::exists(default_theta_path()) ? "baseline: the default θ file " +
-                                                             default_theta_path()
-                                                       : "baseline θ";
+  return std::filesystem::exists(default_theta_path())
+             ? "baseline: the default θ file " + default_theta_path()
+             : "baseline θ";
 }
 
 // the viewer and the pose WebSocket, if asked for (always for live input)
@@ -136,7 +136,10 @@ PlayController make_play_controller(const PlayArgs& a, const Skeleton& skeleton)
     // the table with the controller it was optimised under
     c.table = std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton));
     apply_controller_block(c.table->controller, c.options.rollout);
-    c.theta = ThetaSource(c.table);
+    // the viewer's switch turns the table off for the bare default θ, under the same controller
+    c.theta = std::filesystem::exists(default_theta_path())
+                  ? ThetaSource(c.table, read_theta_file(default_theta_path()).theta)
+                  : ThetaSource(c.table);
   }
   c.options.copy = parse_copy(a.copy);
   return c;

@@ -13,8 +13,10 @@ class ThetaSource {
  public:
   // the baseline θ everywhere
   ThetaSource() = default;
-  // the table's blend (the table is shared, read-only)
-  explicit ThetaSource(std::shared_ptr<const ParamTable> table) : table_(std::move(table)) {}
+  // the table's blend (the table is shared, read-only); with the table switched off, `off` (the
+  // baseline θ unless given)
+  explicit ThetaSource(std::shared_ptr<const ParamTable> table, const Theta& off = baseline_theta())
+      : table_(std::move(table)), fixed_(off) {}
   // this θ everywhere instead of the baseline
   explicit ThetaSource(const Theta& fixed) : fixed_(fixed) {}
 
