@@ -120,15 +120,14 @@ void print_result(const PlayArgs& a, const PlayController& c, const PlayLoop& lo
 
 PlayController make_play_controller(const PlayArgs& a, const Skeleton& skeleton) {
   PlayController c;
-  if (a.baseline && std::filesystem::exists(default_theta_path())) {
-    // the bare θ: the default θ file's gains and controller for every P, without the table
-    const ThetaFile file = read_theta_file(default_theta_path());
-    c.theta = ThetaSource(file.theta);
-    apply_controller_block(file.controller, c.options.rollout);
-  }
-  if (!a.theta.empty()) {
+  const bool have_default = std::filesystem::exists(default_theta_path());
+  // --baseline: the bare θ, the default θ file's (the hand-tuned baseline θ without it)
+  const std::string theta_file = !a.theta.empty()             ? a.theta
+                                 : a.baseline && have_default ? default_theta_path()
+                                                              : "";
+  if (!theta_file.empty()) {
     // the θ with the controller settings it was tuned under
-    const ThetaFile file = read_theta_file(a.theta);
+    const ThetaFile file = read_theta_file(theta_file);
     c.theta = ThetaSource(file.theta);
     apply_controller_block(file.controller, c.options.rollout);
   }
@@ -137,9 +136,8 @@ PlayController make_play_controller(const PlayArgs& a, const Skeleton& skeleton)
     c.table = std::make_shared<const ParamTable>(read_param_table_for(a.params, skeleton));
     apply_controller_block(c.table->controller, c.options.rollout);
     // the viewer's switch turns the table off for the bare default θ, under the same controller
-    c.theta = std::filesystem::exists(default_theta_path())
-                  ? ThetaSource(c.table, read_theta_file(default_theta_path()).theta)
-                  : ThetaSource(c.table);
+    c.theta = have_default ? ThetaSource(c.table, read_theta_file(default_theta_path()).theta)
+                           : ThetaSource(c.table);
   }
   c.options.copy = parse_copy(a.copy);
   return c;

@@ -91,27 +91,25 @@ void WalkingController::update_feedforward() {
   const FeedforwardMends& m = settings_.mends;
   if (m.extension_rates) {
     // the controller's own timeline: an extended step continues as extended_pose, whose frame 0
-    // is the step's last reference frame; the live edit applies to all three
+    // is the step's last reference frame
     ff.prev = extended_ > 0 ? extended_pose(extended_ - 1) : timeline_frame(frame_ - 1);
     ff.cur = reference_now_;
     ff.next = extended_ > 0 ? extended_pose(extended_ + 1) : reference_->frame(frame_ + 1);
-    if (edit_) {
-      edit_(ff.prev);
-      edit_(ff.next);
-    }
   } else {
-    // legacy: the reference around the frame counter, frozen during an extension; the live
-    // edit applies to it as to the target, so the rates are those of the motion tracked (a
-    // person's knee bend and still arms, not the walk's)
+    // legacy: the reference around the frame counter, frozen during an extension
     ff.prev = timeline_frame(frame_ - 1);
-    ff.cur = reference_->frame(frame_);
     ff.next = reference_->frame(frame_ + 1);
-    if (edit_) {
-      edit_(ff.prev);
-      edit_(ff.cur);
-      edit_(ff.next);
+    if (extended_ > 0) {
+      ff.cur = reference_->frame(frame_);
+      edit_reference(ff.cur);
+    } else {
+      ff.cur = reference_now_;  // the frame counter's frame, edited
     }
   }
+  // the live edit applies to the feed-forward as to the target, so its rates are those of the
+  // motion tracked (a person's knee bend and still arms), not the walk's
+  edit_reference(ff.prev);
+  edit_reference(ff.next);
   ff.weight.assign(skeleton_.size(), 1.0);
   const int swing = swing_side(step_.type);
   if (m.stance_foot_weight) {
